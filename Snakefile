@@ -1,0 +1,20 @@
+# modallock: the glide experiment of Aalto, Malinen & Vainio, from stimulus to statistics.
+# Thin on purpose: load and validate the config, include one rule file per stage,
+# define the default target. The logic is in the package under src/modallock.
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+configfile: "config/config.yaml"
+validate(config, "config/schema.yaml")
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/stimuli.smk"
+for _stage in STAGES:
+    include: f"workflow/rules/{_stage}.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        ALL_TARGETS,

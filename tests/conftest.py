@@ -1,0 +1,106 @@
+"""Shared test helpers: the project's config, and real Snakemake runs in a temp copy."""
+
+from __future__ import annotations
+
+import copy
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+PROJECT = Path(__file__).resolve().parents[1]
+
+#: What a temporary copy of the workflow contains (the package is installed, not copied).
+WORKFLOW_PARTS = ("Snakefile", "config", "workflow")
+
+
+@pytest.fixture(scope="session")
+def config():
+    """The project's validated ``config/config.yaml``."""
+    from modallock.config import load_config
+
+    return load_config(PROJECT / "config" / "config.yaml")
+
+
+def deep_update(base: dict, overrides: dict) -> dict:
+    """Return ``base`` with ``overrides`` merged in, recursively."""
+    out = copy.deepcopy(base)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_update(out[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+class WorkflowCopy:
+    """A temporary copy of the workflow that tests can configure and run."""
+
+    def __init__(self, root: Path):
+        self.root = root
+        for part in WORKFLOW_PARTS:
+            src = PROJECT / part
+            if src.is_dir():
+                shutil.copytree(src, root / part, ignore=shutil.ignore_patterns("__pycache__"))
+            else:
+                shutil.copy2(src, root / part)
+        for folder in ("stimuli", "recordings", "results", "logs"):
+            (root / folder).mkdir(exist_ok=True)
+
+    @property
+    def config_path(self) -> Path:
+        return self.root / "config" / "config.yaml"
+
+    def read_config(self) -> dict:
+        return yaml.safe_load(self.config_path.read_text())
+
+    def update_config(self, overrides: dict) -> None:
+        """Merge ``overrides`` into the copy's config/config.yaml."""
+        self.config_path.write_text(yaml.safe_dump(deep_update(self.read_config(), overrides), sort_keys=False))
+
+    def write_subjects(self, rows: list[dict]) -> None:
+        """Replace config/subjects.tsv by ``rows`` (dicts with the sheet's columns)."""
+        cols = ["subject_id", "n_blocks", "seed", "synthetic", "notes"]
+        lines = ["\t".join(cols)] + ["\t".join(str(r.get(c, "")) for c in cols) for r in rows]
+        (self.root / "config" / "subjects.tsv").write_text("\n".join(lines) + "\n")
+
+    def run(self, *args: str, check: bool = True, cores: int = 2, timeout: float = 900) -> subprocess.CompletedProcess:
+        """Run ``snakemake --cores N ARGS`` in the copy; fail the test (with output) if ``check``."""
+        cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores), *args]
+        proc = subprocess.run(cmd, cwd=self.root, capture_output=True, text=True, timeout=timeout)
+        if check and proc.returncode != 0:
+            pytest.fail(
+                f"snakemake {' '.join(args)} failed ({proc.returncode}):\n--- stdout\n{proc.stdout[-6000:]}"
+                f"\n--- stderr\n{proc.stderr[-6000:]}"
+            )
+        return proc
+
+    def planned_jobs(self, *args: str) -> dict[str, int]:
+        """Rule -> job count of a dry run (``snakemake -n``)."""
+        proc = self.run("-n", *args)
+        return parse_job_counts(proc.stdout + proc.stderr)
+
+
+def parse_job_counts(text: str) -> dict[str, int]:
+    """Parse the 'Job stats' table that ``snakemake -n`` prints into {rule: count}."""
+    counts: dict[str, int] = {}
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        if line.strip().startswith("job") and "count" in line:
+            for row in lines[i + 2 :]:
+                parts = row.split()
+                if len(parts) != 2 or not parts[1].isdigit():
+                    break
+                if parts[0] != "total":
+                    counts[parts[0]] = int(parts[1])
+            break
+    return counts
+
+
+@pytest.fixture
+def workflow_copy(tmp_path) -> WorkflowCopy:
+    """A fresh temporary copy of the workflow (Snakefile, config/, workflow/)."""
+    return WorkflowCopy(tmp_path / "wf")
