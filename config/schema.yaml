@@ -10,10 +10,6 @@ $defs:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
   frequency_hz: {type: number, exclusiveMinimum: 0, maximum: 20000}
-  vowel_map:
-    type: object
-    additionalProperties: false
-    required: [a, i]
 
 properties:
   subjects_sheet: {type: string}
@@ -53,7 +49,9 @@ properties:
           beep_silence_s: {type: number, minimum: 0, maximum: 10}
           ramp_s: {type: number, minimum: 0, maximum: 0.1}
           vowel_wav:
-            allOf: [{$ref: "#/$defs/vowel_map"}]
+            type: object
+            additionalProperties: false
+            required: [a, i]
             properties:
               a: {type: [string, "null"]}
               i: {type: [string, "null"]}
@@ -68,7 +66,9 @@ properties:
               vibrato_hz: {$ref: "#/$defs/nonnegative"}
               vibrato_cents: {$ref: "#/$defs/nonnegative"}
               formants_hz:
-                allOf: [{$ref: "#/$defs/vowel_map"}]
+                type: object
+                additionalProperties: false
+                required: [a, i]
                 properties:
                   a: {type: array, minItems: 1, items: {$ref: "#/$defs/frequency_hz"}}
                   i: {type: array, minItems: 1, items: {$ref: "#/$defs/frequency_hz"}}

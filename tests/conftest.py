@@ -41,6 +41,7 @@ class WorkflowCopy:
 
     def __init__(self, root: Path):
         self.root = root
+        root.mkdir(parents=True, exist_ok=True)
         for part in WORKFLOW_PARTS:
             src = PROJECT / part
             if src.is_dir():

@@ -22,6 +22,7 @@ import pandas as pd
 from .design import CONDITIONS, FACTORS, LEVELS, Condition
 
 TRIAL_LIST_COLUMNS = ("trial", "block", "vowel", "direction", "speed")
+PLURAL = {"stimulus": "stimuli", "vowel": "vowels", "direction": "directions", "speed": "speeds"}
 
 
 class TrialListError(RuntimeError):
@@ -257,6 +258,6 @@ def find_violations(
             run = run + 1 if i and v == values[i - 1] else 1
             if run == limit + 1:
                 problems.append(
-                    f"{run} identical {name}s in a row ending at trial {int(table['trial'].iloc[i])} (limit {limit})"
+                    f"{run} identical {PLURAL[name]} in a row ending at trial {int(table['trial'].iloc[i])} (limit {limit})"
                 )
     return problems

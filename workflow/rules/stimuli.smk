@@ -1,0 +1,69 @@
+# Stage 1 -- what is played to a subject (paper, "Glide imitation stimuli" and
+# "Experimental setup"): reference glides and cues, one trial list per subject, and
+# the session playback (WAV + schedule in the trials.csv format) per real subject.
+
+
+rule stimuli:
+    input:
+        code=package_sources("stimuli", "design"),
+    output:
+        manifest="stimuli/manifest.csv",
+        wavs=expand("stimuli/glides/glide_{direction}_{speed}.wav", direction=["fall", "rise"], speed=["fast", "slow"])
+        + expand("stimuli/cues/cue_{vowel}_{direction}.wav", vowel=["a", "i"], direction=["fall", "rise"]),
+    params:
+        stimuli=config["stimuli"],
+    log:
+        "logs/stimuli/stimuli.log",
+    script:
+        "../scripts/make_stimuli.py"
+
+
+rule trial_list:
+    input:
+        code=package_sources("trials", "design"),
+    output:
+        "stimuli/trial_lists/{subject}.csv",
+    params:
+        n_blocks=lambda w: int(SUBJECTS.loc[w.subject, "n_blocks"]),
+        seed=lambda w: subject_seed_of(w.subject),
+        trials=config["trials"],
+    log:
+        "logs/stimuli/trial_list_{subject}.log",
+    script:
+        "../scripts/make_trial_list.py"
+
+
+rule session_playback:
+    input:
+        manifest="stimuli/manifest.csv",
+        trial_list="stimuli/trial_lists/{subject}.csv",
+        code=package_sources("session"),
+    output:
+        wav="stimuli/sessions/{subject}.wav",
+        schedule="stimuli/sessions/{subject}.csv",
+    params:
+        stimuli=config["stimuli"],
+        session=config["session"],
+    log:
+        "logs/stimuli/session_{subject}.log",
+    script:
+        "../scripts/make_session.py"
+
+
+wildcard_constraints:
+    subject=r"[A-Za-z0-9][A-Za-z0-9_-]*",
+
+
+STIMULI_TARGETS = (
+    ["stimuli/manifest.csv"]
+    + expand("stimuli/trial_lists/{subject}.csv", subject=TRIAL_LIST_SUBJECTS)
+    + expand("stimuli/sessions/{subject}.{ext}", subject=PLAYBACK_SUBJECTS, ext=["wav", "csv"])
+)
+ALL_TARGETS.extend(STIMULI_TARGETS)
+
+
+rule stage_stimuli:
+    # `snakemake --cores 2 stage_stimuli` makes (or updates) this stage only.
+    localrule: True
+    input:
+        STIMULI_TARGETS,
