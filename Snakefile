@@ -8,6 +8,8 @@ min_version("9.0")
 configfile: "config/config.yaml"
 validate(config, "config/schema.yaml")
 
+report: "workflow/report/workflow.rst"
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/stimuli.smk"
 for _stage in STAGES:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import os
 import shutil
 import subprocess
 import sys
@@ -41,6 +42,7 @@ class WorkflowCopy:
 
     def __init__(self, root: Path):
         self.root = root
+        self.env = None  # the environment of snakemake runs (None: inherit)
         root.mkdir(parents=True, exist_ok=True)
         for part in WORKFLOW_PARTS:
             src = PROJECT / part
@@ -68,10 +70,20 @@ class WorkflowCopy:
         lines = ["\t".join(cols)] + ["\t".join(str(r.get(c, "")) for c in cols) for r in rows]
         (self.root / "config" / "subjects.tsv").write_text("\n".join(lines) + "\n")
 
+    def copy_package(self) -> Path:
+        """Run the copy against its own copy of the package (``src/modallock`` on PYTHONPATH).
+
+        For tests that edit package code: the installed package is never touched.
+        """
+        shutil.copytree(PROJECT / "src" / "modallock", self.root / "src" / "modallock",
+                        ignore=shutil.ignore_patterns("__pycache__"))
+        self.env = {**os.environ, "PYTHONPATH": str(self.root / "src")}
+        return self.root / "src" / "modallock"
+
     def run(self, *args: str, check: bool = True, cores: int = 2, timeout: float = 900) -> subprocess.CompletedProcess:
         """Run ``snakemake --cores N ARGS`` in the copy; fail the test (with output) if ``check``."""
         cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores), *args]
-        proc = subprocess.run(cmd, cwd=self.root, capture_output=True, text=True, timeout=timeout)
+        proc = subprocess.run(cmd, cwd=self.root, capture_output=True, text=True, timeout=timeout, env=self.env)
         if check and proc.returncode != 0:
             pytest.fail(
                 f"snakemake {' '.join(args)} failed ({proc.returncode}):\n--- stdout\n{proc.stdout[-6000:]}"

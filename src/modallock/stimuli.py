@@ -114,6 +114,23 @@ def raised_cosine_fade(x: np.ndarray, ramp_samples: int) -> np.ndarray:
     return y
 
 
+def zero_crossing_frequency(x: np.ndarray, sample_rate_hz: float) -> tuple[np.ndarray, np.ndarray]:
+    """Instantaneous frequency of a periodic signal from its upward zero crossings.
+
+    Crossing times are interpolated linearly between samples (exact for the triangle
+    wave, which is linear through zero); each period's frequency is assigned to its
+    midpoint.
+
+    Returns
+    -------
+    time_s, frequency_hz : numpy.ndarray
+    """
+    x = np.asarray(x, dtype=float)
+    i = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
+    crossings = (i + x[i] / (x[i] - x[i + 1])) / sample_rate_hz
+    return 0.5 * (crossings[1:] + crossings[:-1]), 1.0 / np.diff(crossings)
+
+
 def n_samples(duration_s: float, sample_rate_hz: int) -> int:
     """Number of samples of a ``duration_s`` signal (rounded to the nearest sample)."""
     return int(round(duration_s * sample_rate_hz))

@@ -261,3 +261,35 @@ def find_violations(
                     f"{run} identical {PLURAL[name]} in a row ending at trial {int(table['trial'].iloc[i])} (limit {limit})"
                 )
     return problems
+
+
+def summarise_trial_list(subject: str, table: pd.DataFrame, **constraints) -> tuple[dict, pd.DataFrame]:
+    """Per-subject summary of a trial list, for the report.
+
+    Parameters
+    ----------
+    subject : str
+    table : pandas.DataFrame
+        The subject's trial list.
+    **constraints
+        Passed to :func:`find_violations` (block size, run limits).
+
+    Returns
+    -------
+    summary : dict
+        ``subject, n_trials, n_blocks, longest_stimulus_run, longest_vowel_run,
+        longest_direction_run, longest_speed_run, violations`` ('' for none).
+    counts : pandas.DataFrame
+        Long format ``subject, block, vowel, direction, speed, count``.
+    """
+    runs = longest_runs(table)
+    summary = {
+        "subject": subject,
+        "n_trials": len(table),
+        "n_blocks": int(table["block"].max()),
+        **{f"longest_{k}_run": v for k, v in runs.items()},
+        "violations": "; ".join(find_violations(table, **constraints)),
+    }
+    counts = table.groupby(["block", *FACTORS]).size().rename("count").reset_index()
+    counts.insert(0, "subject", subject)
+    return summary, counts

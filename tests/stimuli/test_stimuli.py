@@ -12,19 +12,19 @@ from modallock.stimuli import (
     n_samples,
     reference_glide,
     write_stimulus_set,
+    zero_crossing_frequency,
 )
 
 
-def upward_zero_crossings(x: np.ndarray, fs: int) -> np.ndarray:
-    """Times (s) of upward zero crossings, linearly interpolated between samples."""
-    i = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
-    return (i + x[i] / (x[i] - x[i + 1])) / fs
-
-
 def measured_frequency(x, fs):
-    """Instantaneous frequency from consecutive upward crossings: (midpoint times, Hz)."""
-    tz = upward_zero_crossings(x, fs)
-    return 0.5 * (tz[1:] + tz[:-1]), 1.0 / np.diff(tz)
+    return zero_crossing_frequency(x, fs)
+
+
+def test_zero_crossing_frequency_of_a_known_tone():
+    fs = 16000
+    t = np.arange(fs) / fs
+    _, f = zero_crossing_frequency(np.sin(2 * np.pi * 237.3 * t + 0.3), fs)
+    assert np.allclose(f, 237.3, rtol=1e-4)
 
 
 @pytest.fixture(scope="module")

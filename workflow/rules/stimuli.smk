@@ -50,6 +50,27 @@ rule session_playback:
         "../scripts/make_session.py"
 
 
+rule stimuli_figures:
+    input:
+        manifest="stimuli/manifest.csv",
+        trial_lists=expand("stimuli/trial_lists/{subject}.csv", subject=TRIAL_LIST_SUBJECTS),
+        code=package_sources("stimuli_figures", "trials"),
+    output:
+        glides=report("results/figures/stimuli/reference_glides.png", category="1. Stimuli",
+                      caption="../report/reference_glides.rst"),
+        summary=report("results/stimuli/trial_list_summary.csv", category="1. Stimuli",
+                       caption="../report/trial_list_summary.rst"),
+        counts="results/stimuli/condition_counts.csv",
+    params:
+        stimuli=config["stimuli"],
+        trials=config["trials"],
+        subjects=TRIAL_LIST_SUBJECTS,
+    log:
+        "logs/stimuli/stimuli_figures.log",
+    script:
+        "../scripts/stimuli_figures.py"
+
+
 wildcard_constraints:
     subject=r"[A-Za-z0-9][A-Za-z0-9_-]*",
 
@@ -58,6 +79,7 @@ STIMULI_TARGETS = (
     ["stimuli/manifest.csv"]
     + expand("stimuli/trial_lists/{subject}.csv", subject=TRIAL_LIST_SUBJECTS)
     + expand("stimuli/sessions/{subject}.{ext}", subject=PLAYBACK_SUBJECTS, ext=["wav", "csv"])
+    + ["results/figures/stimuli/reference_glides.png", "results/stimuli/trial_list_summary.csv"]
 )
 ALL_TARGETS.extend(STIMULI_TARGETS)
 
