@@ -41,3 +41,24 @@ def script_log(snakemake):
             console.write(f"\nERROR in rule {snakemake.rule}: {exc}\n(full traceback in {path})\n")
             console.flush()
             raise
+
+
+def progress(items, log: logging.Logger, label: str, total: int | None = None, every_s: float = 5.0):
+    """Yield from ``items``, logging ``label: k/n (p %)`` at most every ``every_s`` seconds.
+
+    For long loops inside one job (glides of a subject, simulated glides): the log shows
+    progress without one line per item.
+    """
+    import time
+
+    total = len(items) if total is None and hasattr(items, "__len__") else total
+    last = time.monotonic()
+    k = 0
+    for k, item in enumerate(items, start=1):
+        yield item
+        now = time.monotonic()
+        if now - last >= every_s:
+            last = now
+            log.info("%s: %d/%s%s", label, k, total if total is not None else "?",
+                     f" ({100 * k / total:.0f} %)" if total else "")
+    log.info("%s: done, %d item(s)", label, k)

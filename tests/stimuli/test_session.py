@@ -50,3 +50,14 @@ def test_playback_refuses_stimuli_that_do_not_match_the_timing(parts, config):
     short = {k: v[:-10] for k, v in glides.items()}
     with pytest.raises(ValueError, match="regenerate the stimuli"):
         session_playback(make_trial_list(1, 3), cues, short, stim, config["session"])
+
+
+def test_progress_logs_sparsely(caplog):
+    import logging
+
+    from modallock.smk import progress
+
+    log = logging.getLogger("test.progress")
+    with caplog.at_level(logging.INFO, logger="test.progress"):
+        assert list(progress(range(1000), log, "glides", every_s=3600)) == list(range(1000))
+    assert [r.getMessage() for r in caplog.records] == ["glides: done, 1000 item(s)"]
