@@ -1,0 +1,89 @@
+# Statistics stage (issue 4): Table 1, t-tests, mixed model and model selection from
+# results/glides/all.csv (made by the analysis stage), and the DR Monte Carlo.
+
+GLIDES_CSV = "results/glides/all.csv"
+STATS_OUTPUTS = [
+    "results/stats/table1.csv", "results/stats/table1.md", "results/stats/ttests.csv",
+    "results/stats/lme.csv", "results/stats/model_selection.csv", "results/stats/lme_fit.csv",
+]
+MONTECARLO_OUTPUTS = ["results/montecarlo/dr_jump.csv", "results/montecarlo/dr_sweep.csv",
+                      "results/montecarlo/dr_sweep.png"]
+
+# The Monte Carlo needs no data; the tables need all.csv, so `all` asks for them only
+# once the analysis stage (which makes all.csv) exists or the file is there.
+ALL_TARGETS.extend(MONTECARLO_OUTPUTS)
+if "analysis" in STAGES or Path(GLIDES_CSV).exists():
+    ALL_TARGETS.extend(STATS_OUTPUTS)
+
+
+rule stats_table1:
+    input:
+        glides=GLIDES_CSV,
+        code=package_sources("stats"),
+    output:
+        csv="results/stats/table1.csv",
+        md="results/stats/table1.md",
+    params:
+        stats=config["stats"],
+    log:
+        "logs/stats/table1.log",
+    script:
+        "../scripts/stats_table1.py"
+
+
+rule stats_ttests:
+    input:
+        glides=GLIDES_CSV,
+        code=package_sources("stats"),
+    output:
+        "results/stats/ttests.csv",
+    params:
+        stats=config["stats"],
+    log:
+        "logs/stats/ttests.log",
+    script:
+        "../scripts/stats_ttests.py"
+
+
+rule stats_lme:
+    input:
+        glides=GLIDES_CSV,
+        code=package_sources("stats"),
+    output:
+        lme="results/stats/lme.csv",
+        selection="results/stats/model_selection.csv",
+        fit="results/stats/lme_fit.csv",
+    params:
+        stats=config["stats"],
+    log:
+        "logs/stats/lme.log",
+    script:
+        "../scripts/stats_lme.py"
+
+
+rule montecarlo_dr:
+    input:
+        code=package_sources("stats.montecarlo", "stats.stage"),
+    output:
+        "results/montecarlo/dr_jump.csv",
+    params:
+        montecarlo=config["montecarlo"],
+    log:
+        "logs/stats/montecarlo_dr.log",
+    script:
+        "../scripts/montecarlo_dr.py"
+
+
+rule montecarlo_sweep:
+    input:
+        main="results/montecarlo/dr_jump.csv",
+        code=package_sources("stats.montecarlo", "stats.stage"),
+    output:
+        csv="results/montecarlo/dr_sweep.csv",
+        png="results/montecarlo/dr_sweep.png",
+    params:
+        montecarlo=config["montecarlo"],
+    log:
+        "logs/stats/montecarlo_sweep.log",
+    script:
+        "../scripts/montecarlo_sweep.py"

@@ -1,0 +1,7 @@
+"""The t-tests of Hypotheses 1 and 2 with the power of the [ɑ] test (rule stats_ttests)."""
+
+from modallock.smk import script_log
+from modallock.stats.stage import run_ttests
+
+with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
+    run_ttests(snakemake.input.glides, snakemake.output[0], snakemake.params.stats)
