@@ -1,0 +1,94 @@
+"""Real-time factor of the simulator: a 2 s glide, N = 100 elements, 20 µs steps.
+
+Prints the first-call time (numba compile, or loading the cache when it is warm), the
+median wall (and CPU) time of ``--repeats`` runs of the time loop, the CPU time per step
+of the tract (Crank–Nicolson) and of the folds (RK4 + flow) alone, and on the last line
+``real_time_factor=<simulated seconds per wall second>``. One core, compile excluded.
+
+    python benchmarks/simulator_speed.py [--repeats 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+from numba import njit
+
+from modallock.config import load_config
+from modallock.simulator import loop
+from modallock.simulator.model import VowelModel
+from modallock.simulator.folds import rk4_step
+from modallock.simulator.tract import cn_step
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--duration", type=float, default=2.0, help="simulated glide length (s)")
+    args = ap.parse_args()
+    sim = load_config()["simulator"]
+    model = VowelModel(sim, "oe")
+    dt = model.dt
+    n = int(round(args.duration / dt))
+    # f̃0 350 -> 810 Hz with P ∝ f̃0² (the benchmark needs no calibration)
+    f = np.linspace(350.0, 810.0, n + 1)
+    p_steps = (f / 187.0) ** 2
+
+    t0 = time.perf_counter()
+    model.simulate(p_steps[:100], feedback=True)
+    first = time.perf_counter() - t0
+    hits = sum(loop.run_loop.stats.cache_hits.values())
+    print(f"first call: {first:.2f} s ({'numba cache loaded' if hits else 'compiled'}; not in the timing below)")
+
+    walls, cpus = [], []
+    for _ in range(args.repeats):
+        t0, c0 = time.perf_counter(), time.process_time()
+        model.simulate(p_steps, feedback=True)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
+    med, cpu = statistics.median(walls), statistics.median(cpus)
+    print(f"{args.duration:g} s glide, N = {sim['n_elements']}, dt = {dt * 1e6:g} µs, {n} steps: median wall "
+          f"{med:.3f} s, CPU {cpu:.3f} s over {args.repeats} runs ({med / n * 1e6:.3f} µs/step wall, "
+          f"{cpu / n * 1e6:.3f} µs/step CPU; wall > CPU means the core was shared)")
+
+    # breakdown: each element's compiled step alone, in a compiled loop of n steps
+    fp, cn = model.folds, model.cn
+    psi, pi = np.zeros(model.fem.n_nodes), np.zeros(model.fem.n_nodes)
+    work = np.empty_like(psi)
+    targs = (cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub, cn.s_cprime, cn.s_inv, cn.s_low, dt, cn.c2,
+             cn.source_gain, work)
+    fargs = (np.linalg.inv(fp.mass), fp.stiffness, fp.g_m, fp.h0_m, model.c_iner * fp.width_m * fp.h1_m,
+             model.c_g, model.p_sub, 0.5 * model.rho * fp.width_m * fp.length_m * fp.h1_m**2,
+             fp.moment_area_m2, fp.k_hertz, dt)
+    x = model.initial_state()
+    _tract_loop(2, psi, pi, *targs)
+    _fold_loop(2, x, *fargs)
+    for name, fn in (("tract (Crank–Nicolson, N + 1 nodes)", lambda: _tract_loop(n, psi, pi, *targs)),
+                     ("folds (RK4 with the flow in each stage)", lambda: _fold_loop(n, x, *fargs))):
+        c = []
+        for _ in range(args.repeats):
+            c0 = time.process_time()
+            fn()
+            c.append(time.process_time() - c0)
+        print(f"  {name}: {statistics.median(c) / n * 1e6:.3f} µs/step CPU")
+    print(f"real_time_factor={args.duration / med:.1f}")
+
+
+@njit
+def _tract_loop(n, psi, pi, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, sg, work):
+    for _ in range(n):
+        cn_step(psi, pi, 1.0, 1.0, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, sg, work)
+
+
+@njit
+def _fold_loop(n, x, mi, kk, g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz, dt):
+    for _ in range(n):
+        rk4_step(x, 4.0, 4.0, 4.0, 0.01, 1.0, 10.0, dt, mi, kk, g, h0, inertance, c_g, p_sub, aero_coef,
+                 moment_area, k_hertz)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,110 @@
+"""Jumps and locking of f0 in a simulated glide (the columns of ``jumps.csv``).
+
+Paper, "f0–F1 crossover": f0 follows ``f̃0``, jumps, locks at F1 for a while and is
+released. On the analysis frames of a trajectory:
+
+* a *jump* is a change of f0 by more than ``jump_min_hz`` within ``jump_window_s``
+  (consecutive detections merge into one); ``jump_from_hz`` / ``jump_to_hz`` are the
+  median f0 over ``jump_context_s`` before / after it;
+* f0 has *left* ``f̃0`` where ``|f0/f̃0 − 1| > leave_tolerance``; the *lock* is the
+  maximal run of such frames on the upper side of the first jump -- after an upward
+  jump, before a downward one: ``lock_f0_hz`` is its median f0, ``lock_duration_s``
+  its length and ``release_f_tilde_hz`` the ``f̃0`` at which it ends (where f0 rejoins
+  ``f̃0`` after an upward jump, at the jump itself for a downward one);
+* ``phi_hz`` is the paper's φ: ``|lock_f0 − f̃0|`` at the jump, i.e. the range of
+  ``f̃0`` over which f0 stays locked (φ_u for a rising, φ_d for a falling glide).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+JUMP_COLUMNS = ("glide", "vowel", "direction", "feedback", "f_tilde_start_hz", "f_tilde_end_hz", "duration_s",
+                "f1_hz", "n_jumps", "jump_from_hz", "jump_to_hz", "phi_hz", "lock_f0_hz", "lock_duration_s",
+                "release_f_tilde_hz")
+
+
+def find_jumps(time_s: np.ndarray, f0_hz: np.ndarray, jump_min_hz: float, jump_window_s: float) -> list[tuple[int, int]]:
+    """Frame index pairs ``(start, end)`` of the jumps of f0 (NaN frames are skipped)."""
+    t = np.asarray(time_s, float)
+    f = np.asarray(f0_hz, float)
+    ok = np.flatnonzero(np.isfinite(f))
+    hits = []
+    for a_pos, a in enumerate(ok):
+        b_pos = a_pos + 1
+        while b_pos < len(ok) and t[ok[b_pos]] - t[a] <= jump_window_s + 1e-9:
+            if abs(f[ok[b_pos]] - f[a]) > jump_min_hz:
+                hits.append((a, ok[b_pos]))
+                break
+            b_pos += 1
+    merged: list[list[int]] = []
+    for a, b in hits:
+        if merged and a <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], b)
+        else:
+            merged.append([a, b])
+    return [(a, b) for a, b in merged]
+
+
+def analyse_glide(traj: pd.DataFrame, f1_hz: float, cfg: dict) -> dict:
+    """One row of ``jumps.csv`` for the trajectory of one glide.
+
+    Parameters
+    ----------
+    traj : pandas.DataFrame
+        Columns ``glide, vowel, direction, feedback, time_s, f_tilde_hz, f0_hz``.
+    f1_hz : float
+        F1 of the tract (Hz).
+    cfg : dict
+        ``config['simulator']['jumps']``.
+    """
+    t = traj["time_s"].to_numpy(float)
+    f = traj["f0_hz"].to_numpy(float)
+    ft = traj["f_tilde_hz"].to_numpy(float)
+    row = {
+        "glide": traj["glide"].iloc[0], "vowel": traj["vowel"].iloc[0], "direction": traj["direction"].iloc[0],
+        "feedback": bool(traj["feedback"].iloc[0]), "f_tilde_start_hz": ft[0], "f_tilde_end_hz": ft[-1],
+        "duration_s": t[-1] - t[0], "f1_hz": f1_hz,
+    }
+    jumps = find_jumps(t, f, cfg["jump_min_hz"], cfg["jump_window_s"])
+    row["n_jumps"] = len(jumps)
+    for key in JUMP_COLUMNS[9:]:
+        row[key] = np.nan
+    if not jumps:
+        return row
+    a, b = jumps[0]
+    ctx = cfg["jump_context_s"]
+    before = (t >= t[a] - ctx) & (t <= t[a])
+    after = (t >= t[b]) & (t <= t[b] + ctx)
+    row["jump_from_hz"] = float(np.nanmedian(f[before]))
+    row["jump_to_hz"] = float(np.nanmedian(f[after]))
+    left = np.abs(f / ft - 1.0) > cfg["leave_tolerance"]
+    left &= np.isfinite(f)
+    # the lock is on the upper side of the jump: the run of "left" frames after an
+    # upward jump (until f0 rejoins f̃0), or before a downward jump (the release)
+    up = row["jump_to_hz"] > row["jump_from_hz"]
+    if up:
+        if not left[b]:
+            return row
+        lo = hi = b
+        while hi < len(t) - 1 and (left[hi + 1] or not np.isfinite(f[hi + 1])):
+            hi += 1
+    else:
+        if not left[a]:
+            return row
+        lo = hi = a
+        while lo > 0 and (left[lo - 1] or not np.isfinite(f[lo - 1])):
+            lo -= 1
+    lock = slice(lo, hi + 1)
+    row["lock_f0_hz"] = float(np.nanmedian(f[lock]))
+    row["lock_duration_s"] = float(t[hi] - t[lo])
+    row["release_f_tilde_hz"] = float(ft[min(hi + 1, len(t) - 1)] if up else ft[b])
+    jump_ft = ft[b] if up else ft[a]
+    row["phi_hz"] = float(abs(row["lock_f0_hz"] - jump_ft))
+    return row
+
+
+def jumps_table(rows: list[dict]) -> pd.DataFrame:
+    """``jumps.csv`` from the rows of :func:`analyse_glide`."""
+    return pd.DataFrame(rows, columns=list(JUMP_COLUMNS))

@@ -1,0 +1,352 @@
+"""The vocal tract: Webster's lossless horn equation, its FEM discretisation and resonances.
+
+Paper, "Vocal tract" and "Numerical realization". The velocity potential ``Ψ(s, t)`` on
+``s ∈ [0, ℓ]`` (glottis to lips) satisfies::
+
+    Ψ_tt − (c²/A) (A Ψ_s)_s = 0,   Ψ_s(0, t) = −κ v_o(t),   Ψ_t(ℓ, t) + θ c Ψ_s(ℓ, t) = 0,
+
+with the sound pressure ``p = ρ Ψ_t`` and the counter pressure ``p_c = ρ Ψ_t(0, t)``;
+``κ = 1`` is the paper's inlet condition, ``κ = h H1 / A(0)`` lets the glottal volume
+flow ``h H1 v_o`` enter the tract (see ``simulator.tract.inlet_volume_flow_matched``).
+Multiplying by ``A φ`` and integrating by parts (the energy inner product of the
+equation) gives, with piecewise-linear elements,
+
+    M Ψ̈ + C Ψ̇ + c² K Ψ = c² A(0) κ v_o e_0,    C = (c/θ) A(ℓ) e_N e_Nᵀ,
+
+``M`` the A-weighted consistent mass matrix and ``K`` the A-weighted stiffness matrix
+(both tridiagonal; ``A`` is constant on each element, its value at the element
+midpoint of the area function interpolated linearly between section centres). Time
+stepping is Crank–Nicolson for the first-order pair ``(Ψ, Π = Ψ̇)``; the constant
+tridiagonal matrix ``M + dt/2 C + dt²/4 c² K`` is factorised once (a twisted Thomas
+factorisation, see :class:`CrankNicolson`) and each step costs two tridiagonal
+products and one elimination from both ends towards the middle and back.
+With ``C = 0`` and no source the scheme conserves ``½ ΠᵀMΠ + ½ c² ΨᵀKΨ`` exactly.
+
+``θ → 0`` is a pressure-release (``p = 0``) lip end, ``θ → ∞`` a closed end, ``θ = 1`` a
+matched (fully absorbing) termination.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from numba import njit
+from scipy import linalg
+
+AREA_COLUMNS = ("section", "distance_from_glottis_cm", "length_cm", "area_cm2")
+
+
+@dataclass(frozen=True)
+class AreaFunction:
+    """A tabulated area function: piecewise constant sections from glottis to lips.
+
+    Attributes
+    ----------
+    name : str
+        Label (e.g. ``oe_standin``).
+    lengths_m : ndarray
+        Length of each section (m).
+    areas_m2 : ndarray
+        Cross-sectional area of each section (m²).
+    """
+
+    name: str
+    lengths_m: np.ndarray
+    areas_m2: np.ndarray
+
+    @property
+    def length_m(self) -> float:
+        """Total tract length ℓ (m)."""
+        return float(self.lengths_m.sum())
+
+    def area_at(self, s_m: np.ndarray) -> np.ndarray:
+        """Area A(s) (m²) at distances ``s_m`` (m) from the glottis.
+
+        Piecewise linear through the section centres, constant over the outer half of
+        the first and the last section (this reproduces the resonance table of the
+        area-function README to a fraction of a percent).
+        """
+        centres = np.cumsum(self.lengths_m) - 0.5 * self.lengths_m
+        return np.interp(s_m, centres, self.areas_m2)
+
+    def scaled(self, length_scale: float = 1.0, area_scale: float = 1.0) -> "AreaFunction":
+        """The same shape with all lengths times ``length_scale``, areas times ``area_scale``."""
+        return AreaFunction(self.name, self.lengths_m * length_scale, self.areas_m2 * area_scale)
+
+
+def read_area_function(path: str | Path, name: str | None = None) -> AreaFunction:
+    """Read an area-function CSV (columns ``section, distance_from_glottis_cm, length_cm, area_cm2``).
+
+    Raises
+    ------
+    ValueError
+        Missing columns or a non-positive length/area; the message names the file and row.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"area function {path} does not exist (see src/modallock/data/area_functions/SOURCES.md)")
+    table = pd.read_csv(path)
+    missing = [c for c in AREA_COLUMNS if c not in table.columns]
+    if missing:
+        raise ValueError(f"{path}: missing column(s) {', '.join(missing)}; expected {', '.join(AREA_COLUMNS)}")
+    for col in ("length_cm", "area_cm2"):
+        bad = np.flatnonzero(~(table[col].to_numpy(float) > 0))
+        if bad.size:
+            raise ValueError(f"{path}, row {bad[0] + 1}: {col} must be > 0, got {table[col].iloc[bad[0]]}")
+    return AreaFunction(
+        name or path.stem,
+        table["length_cm"].to_numpy(float) * 1e-2,
+        table["area_cm2"].to_numpy(float) * 1e-4,
+    )
+
+
+@dataclass(frozen=True)
+class TractFEM:
+    """Tridiagonal FEM matrices of Webster's equation on ``n_elements`` equal elements.
+
+    Attributes
+    ----------
+    nodes_m : ndarray
+        Node positions (m), ``n_elements + 1`` of them.
+    m_diag, m_off, k_diag, k_off : ndarray
+        Diagonals and off-diagonals of the A-weighted mass (m³) and stiffness (m) matrices.
+    area_glottis_m2, area_lips_m2 : float
+        A(0) and A(ℓ) (m²).
+    c : float
+        Sound speed (m/s).
+    """
+
+    nodes_m: np.ndarray
+    m_diag: np.ndarray
+    m_off: np.ndarray
+    k_diag: np.ndarray
+    k_off: np.ndarray
+    area_glottis_m2: float
+    area_lips_m2: float
+    c: float
+
+    @property
+    def n_nodes(self) -> int:
+        return len(self.nodes_m)
+
+    def dense(self) -> tuple[np.ndarray, np.ndarray]:
+        """Dense ``(M, K)`` (for eigenvalue problems and tests)."""
+        m = np.diag(self.m_diag) + np.diag(self.m_off, 1) + np.diag(self.m_off, -1)
+        k = np.diag(self.k_diag) + np.diag(self.k_off, 1) + np.diag(self.k_off, -1)
+        return m, k
+
+
+def assemble(area: AreaFunction, n_elements: int, c: float) -> TractFEM:
+    """Assemble the piecewise-linear FEM matrices of Webster's equation for ``area``.
+
+    Parameters
+    ----------
+    area : AreaFunction
+        The tract.
+    n_elements : int
+        Number of equal elements N (the paper: 100).
+    c : float
+        Sound speed (m/s).
+    """
+    nodes = np.linspace(0.0, area.length_m, n_elements + 1)
+    he = np.diff(nodes)
+    ae = area.area_at(0.5 * (nodes[:-1] + nodes[1:]))
+    m_diag = np.zeros(n_elements + 1)
+    k_diag = np.zeros(n_elements + 1)
+    m_diag[:-1] += ae * he / 3.0
+    m_diag[1:] += ae * he / 3.0
+    k_diag[:-1] += ae / he
+    k_diag[1:] += ae / he
+    return TractFEM(
+        nodes_m=nodes,
+        m_diag=m_diag,
+        m_off=ae * he / 6.0,
+        k_diag=k_diag,
+        k_off=-ae / he,
+        area_glottis_m2=float(area.areas_m2[0]),
+        area_lips_m2=float(area.areas_m2[-1]),
+        c=float(c),
+    )
+
+
+def resonances_open(fem: TractFEM, n: int = 3) -> np.ndarray:
+    """Lowest ``n`` resonances (Hz): closed at the glottis, ``p = 0`` at the lips (θ → 0).
+
+    The generalised eigenvalue problem ``c² K φ = ω² M φ`` with the lip node removed.
+    """
+    m, k = fem.dense()
+    w2 = linalg.eigh(fem.c**2 * k[:-1, :-1], m[:-1, :-1], eigvals_only=True)
+    return np.sqrt(np.sort(w2)[:n]) / (2.0 * np.pi)
+
+
+def lip_damping(fem: TractFEM, theta: float) -> float:
+    """The lip entry ``(c/θ) A(ℓ)`` of the damping matrix C (m³/s); 0 for θ = inf (closed)."""
+    return 0.0 if np.isinf(theta) else fem.c / theta * fem.area_lips_m2
+
+
+def resonances(fem: TractFEM, theta: float, n: int = 3) -> tuple[np.ndarray, np.ndarray]:
+    """Resonances (Hz) and −3 dB bandwidths (Hz) of the tract with the lip resistance θ.
+
+    The quadratic eigenvalue problem ``(λ² M + λ C + c² K) φ = 0`` of the discretised
+    Webster operator with both boundary conditions (the paper's F1 is the lowest);
+    a mode ``exp(λ t)``, ``λ = −σ + iω``, has frequency ``ω/2π`` and bandwidth ``σ/π``.
+    The zero-frequency (rigid potential) mode is skipped.
+    """
+    m, k = fem.dense()
+    nn = fem.n_nodes
+    cmat = np.zeros((nn, nn))
+    cmat[-1, -1] = lip_damping(fem, theta)
+    minv = np.linalg.inv(m)
+    a = np.block([[np.zeros((nn, nn)), np.eye(nn)], [-fem.c**2 * minv @ k, -minv @ cmat]])
+    lam = np.linalg.eigvals(a)
+    lam = lam[lam.imag > 1e-6 * fem.c / fem.nodes_m[-1]]
+    order = np.argsort(lam.imag)[:n]
+    return lam.imag[order] / (2 * np.pi), -lam.real[order] / np.pi
+
+
+@dataclass(frozen=True)
+class CrankNicolson:
+    """Factorised Crank–Nicolson step of the tract (arrays passed to the compiled loop).
+
+    ``S = M + dt/2 C + dt²/4 c² K`` is factorised from both ends towards the middle row
+    ``m = n // 2`` (a "twisted" Thomas factorisation: two independent elimination chains,
+    which the CPU runs side by side): ``s_sub`` holds the off-diagonal of S, ``s_cprime``
+    the multipliers (``c_i/den_i`` above row m, ``a_i/den_i`` below it) and ``s_inv`` the
+    inverse pivots (row m: of the middle pivot); ``s_low`` the eliminated coupling to
+    the previous row of each chain times the pivot inverse (so that each link of the
+    chain is one multiply-add). ``b_*`` are the diagonals of
+    ``B = M − dt/2 C − dt²/4 c² K``.
+    """
+
+    b_diag: np.ndarray
+    b_off: np.ndarray
+    k_diag: np.ndarray
+    k_off: np.ndarray
+    s_sub: np.ndarray
+    s_cprime: np.ndarray
+    s_inv: np.ndarray
+    s_low: np.ndarray
+    dt: float
+    c2: float
+    source_gain: float  # c² A(0) (m⁴/s²) times dt/2
+
+
+def crank_nicolson(fem: TractFEM, theta: float, dt: float, inlet_gain: float = 1.0) -> CrankNicolson:
+    """Prepare the Crank–Nicolson matrices of ``fem`` for the lip resistance θ and step ``dt`` (s).
+
+    ``inlet_gain`` κ sets the glottal boundary condition ``Ψ_s(0) = −κ v_o`` (κ = 1: the
+    paper's form; κ = h H1 / A(0): the volume flow ``h H1 v_o`` enters the tract).
+    """
+    c2 = fem.c**2
+    cl = lip_damping(fem, theta)
+    s_diag = fem.m_diag + 0.25 * dt**2 * c2 * fem.k_diag
+    s_off = fem.m_off + 0.25 * dt**2 * c2 * fem.k_off
+    b_diag = fem.m_diag - 0.25 * dt**2 * c2 * fem.k_diag
+    b_off = fem.m_off - 0.25 * dt**2 * c2 * fem.k_off
+    s_diag = s_diag.copy()
+    b_diag = b_diag.copy()
+    s_diag[-1] += 0.5 * dt * cl
+    b_diag[-1] -= 0.5 * dt * cl
+    n = len(s_diag)
+    m = n // 2
+    cprime = np.zeros(n)
+    inv = np.zeros(n)
+    for i in range(m):  # top chain, rows 0 .. m-1: multipliers c_i / den_i
+        den = s_diag[i] - (s_off[i - 1] * cprime[i - 1] if i > 0 else 0.0)
+        inv[i] = 1.0 / den
+        cprime[i] = s_off[i] * inv[i]
+    for i in range(n - 1, m, -1):  # bottom chain, rows n-1 .. m+1: multipliers a_i / den_i
+        den = s_diag[i] - (s_off[i] * cprime[i + 1] if i < n - 1 else 0.0)
+        inv[i] = 1.0 / den
+        cprime[i] = s_off[i - 1] * inv[i]
+    den = s_diag[m] - (s_off[m - 1] * cprime[m - 1] if m > 0 else 0.0) - (s_off[m] * cprime[m + 1] if m < n - 1 else 0.0)
+    inv[m] = 1.0 / den
+    low = np.zeros(n)
+    low[1:m] = s_off[: m - 1] * inv[1:m]
+    low[m + 1: n - 1] = s_off[m + 1: n - 1] * inv[m + 1: n - 1]
+    return CrankNicolson(
+        b_diag=b_diag, b_off=b_off, k_diag=fem.k_diag.copy(), k_off=fem.k_off.copy(),
+        s_sub=s_off.copy(), s_cprime=cprime, s_inv=inv, s_low=low, dt=dt, c2=c2,
+        source_gain=0.5 * dt * c2 * fem.area_glottis_m2 * inlet_gain,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def cn_step(psi, pi, v_old, v_new, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, source_gain,
+            work):
+    """One Crank–Nicolson step of the tract in place; returns nothing.
+
+    Parameters
+    ----------
+    psi, pi : ndarray
+        Nodal velocity potential Ψ (m²/s) and its time derivative Π (m²/s²), updated.
+    v_old, v_new : float
+        Glottal flow velocity v_o (m/s) at the start and end of the step.
+    work : ndarray
+        Scratch array of the same length.
+    """
+    n = psi.shape[0]
+    m = n // 2
+    g = dt * c2
+    # rhs = B Π − dt c² K Ψ + dt/2 c² A(0) κ (v_old + v_new) e_0 (branch-free interior loop)
+    work[0] = (b_diag[0] * pi[0] - g * k_diag[0] * psi[0] + b_off[0] * pi[1] - g * k_off[0] * psi[1]
+               + source_gain * (v_old + v_new))
+    for i in range(1, n - 1):
+        work[i] = (b_diag[i] * pi[i] + b_off[i - 1] * pi[i - 1] + b_off[i] * pi[i + 1]
+                   - g * (k_diag[i] * psi[i] + k_off[i - 1] * psi[i - 1] + k_off[i] * psi[i + 1]))
+    work[n - 1] = (b_diag[n - 1] * pi[n - 1] + b_off[n - 2] * pi[n - 2]
+                   - g * (k_diag[n - 1] * psi[n - 1] + k_off[n - 2] * psi[n - 2]))
+    # twisted elimination: the top chain (rows 0..m-1) and the bottom chain (rows
+    # n-1..m+1) run side by side, then the middle row
+    yt = work[0] * s_inv[0]
+    work[0] = yt
+    yb = work[n - 1] * s_inv[n - 1]
+    work[n - 1] = yb
+    n_top = m
+    n_bot = n - 1 - m
+    k_both = min(n_top, n_bot)
+    for k in range(1, k_both):
+        i = k
+        j = n - 1 - k
+        yt = work[i] * s_inv[i] - s_low[i] * yt
+        work[i] = yt
+        yb = work[j] * s_inv[j] - s_low[j] * yb
+        work[j] = yb
+    for i in range(k_both, n_top):
+        yt = work[i] * s_inv[i] - s_low[i] * yt
+        work[i] = yt
+    for j in range(n - 1 - k_both, m, -1):
+        yb = work[j] * s_inv[j] - s_low[j] * yb
+        work[j] = yb
+    xm = (work[m] - s_sub[m - 1] * work[m - 1] - s_sub[m] * work[m + 1]) * s_inv[m]
+    work[m] = xm
+    # back substitution outwards from the middle, both halves side by side
+    xt = xm
+    xb = xm
+    for k in range(1, k_both + 1):
+        i = m - k
+        j = m + k
+        xt = work[i] - s_cprime[i] * xt
+        work[i] = xt
+        xb = work[j] - s_cprime[j] * xb
+        work[j] = xb
+    for i in range(m - k_both - 1, -1, -1):
+        xt = work[i] - s_cprime[i] * xt
+        work[i] = xt
+    for j in range(m + k_both + 1, n):
+        xb = work[j] - s_cprime[j] * xb
+        work[j] = xb
+    # Ψ update with the trapezoidal rule
+    h = 0.5 * dt
+    for i in range(n):
+        psi[i] += h * (pi[i] + work[i])
+        pi[i] = work[i]
+
+
+def energy(fem: TractFEM, psi: np.ndarray, pi: np.ndarray) -> float:
+    """Discrete acoustic energy ``½ ΠᵀMΠ + ½ c² ΨᵀKΨ`` (times ρ: J; here per unit density)."""
+    m, k = fem.dense()
+    return 0.5 * pi @ m @ pi + 0.5 * fem.c**2 * psi @ k @ psi

@@ -1,0 +1,85 @@
+"""The vocal tract: resonances of the discretised Webster operator and Crank–Nicolson energy."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from modallock.simulator.model import AREA_DIR, VowelModel, load_vowel
+from modallock.simulator.tract import (
+    AreaFunction, assemble, cn_step, crank_nicolson, energy, read_area_function, resonances, resonances_open,
+)
+
+C = 350.0
+#: The cross-check table of /work/shared/area_functions/README.md (Hz).
+README_TABLE = {
+    "story1998_female_i.csv": (312, 2799, 3195),
+    "story1998_female_A.csv": (815, 1668, 3089),
+    "maeda_oe.csv": (522, 1517, 2397),
+}
+
+
+def uniform(length_m=0.17, area_m2=3e-4, n_sections=10):
+    return AreaFunction("tube", np.full(n_sections, length_m / n_sections), np.full(n_sections, area_m2))
+
+
+def test_uniform_tube_gives_quarter_wave_resonances():
+    tube = uniform()
+    f = resonances_open(assemble(tube, 100, C), 4)
+    expected = (2 * np.arange(1, 5) - 1) * C / (4 * tube.length_m)
+    np.testing.assert_allclose(f, expected, rtol=5e-3)
+    # the damped problem with a near-zero lip resistance tends to the same values
+    fd, bw = resonances(assemble(tube, 100, C), 1e-4, 2)
+    np.testing.assert_allclose(fd, expected[:2], rtol=5e-3)
+    assert np.all(bw < 1.0)
+
+
+@pytest.mark.parametrize("name", sorted(README_TABLE))
+def test_area_function_resonances_match_the_table(name):
+    f = resonances_open(assemble(read_area_function(AREA_DIR / name), 100, C), 3)
+    np.testing.assert_allclose(f, README_TABLE[name], rtol=1e-2)
+
+
+def test_standin_is_scaled_to_the_papers_f1(config):
+    model = VowelModel(config["simulator"], "oe")
+    assert model.f1_hz == pytest.approx(647.0, rel=5e-3)
+    f, bw = model.formants(1)
+    # θ = 0.1: a bandwidth of the order of the feasibility study's 66 Hz
+    assert 40 < bw[0] < 100
+
+
+def test_packaged_area_functions_are_the_shared_ones(config):
+    for vcfg in config["simulator"]["tract"]["vowels"].values():
+        table = pd.read_csv(AREA_DIR / vcfg["file"])
+        assert list(table.columns) == ["section", "distance_from_glottis_cm", "length_cm", "area_cm2"]
+    assert (AREA_DIR / "SOURCES.md").is_file()
+
+
+def test_crank_nicolson_conserves_energy_of_the_closed_lossless_tract(config):
+    area = load_vowel(config["simulator"], "oe")
+    fem = assemble(area, 100, C)
+    dt = 2e-5
+    cn = crank_nicolson(fem, np.inf, dt)  # θ → ∞: closed lips, C = 0
+    rng = np.random.default_rng(1)
+    psi = rng.normal(size=fem.n_nodes) * 1e-3
+    pi = rng.normal(size=fem.n_nodes)
+    work = np.empty_like(psi)
+    e0 = energy(fem, psi, pi)
+    for _ in range(20000):
+        cn_step(psi, pi, 0.0, 0.0, cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub, cn.s_cprime, cn.s_inv, cn.s_low,
+                dt, cn.c2, cn.source_gain, work)
+    assert abs(energy(fem, psi, pi) / e0 - 1) < 1e-10
+    # with the lip resistance the same scheme dissipates
+    cn_lossy = crank_nicolson(fem, 0.1, dt)
+    for _ in range(2000):
+        cn_step(psi, pi, 0.0, 0.0, cn_lossy.b_diag, cn_lossy.b_off, cn_lossy.k_diag, cn_lossy.k_off,
+                cn_lossy.s_sub, cn_lossy.s_cprime, cn_lossy.s_inv, cn_lossy.s_low, dt, cn_lossy.c2, cn_lossy.source_gain, work)
+    assert energy(fem, psi, pi) < 0.9 * e0
+
+
+def test_bad_area_table_names_file_and_row(tmp_path):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("section,distance_from_glottis_cm,length_cm,area_cm2\n1,0.5,1.0,2.0\n2,1.5,1.0,-1\n")
+    with pytest.raises(ValueError, match=r"bad.csv, row 2: area_cm2"):
+        read_area_function(bad)

@@ -1,0 +1,48 @@
+"""A real snakemake run of the simulation stage on a tiny configuration."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+import yaml
+
+from modallock.simulator.jumps import JUMP_COLUMNS
+
+pytestmark = pytest.mark.workflow
+
+
+def test_simulation_stage_runs_and_writes_its_tables(workflow_copy):
+    workflow_copy.update_config({
+        "simulator": {
+            "calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2},
+            "settle_s": 0.2,
+            "predicted_vowels": ["a"],
+        },
+        "stimuli": {"glide": {"duration_s": {"fast": 0.4, "slow": 0.6}, "constant_part_s": 0.1}},
+    })
+    cfg = workflow_copy.read_config()  # replace (not merge) the glides
+    cfg["simulator"]["glides"] = {
+        "short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 0.4, "feedback": True},
+        "short_fall_nofb": {"vowel": "oe", "f_start_hz": 700.0, "f_end_hz": 500.0, "duration_s": 0.4,
+                            "feedback": False},
+    }
+    workflow_copy.config_path.write_text(yaml.safe_dump(cfg, sort_keys=False, allow_unicode=True))
+    targets = ["results/simulation/jumps.csv", "results/simulation/predicted_dr.csv"]
+    jobs = workflow_copy.planned_jobs(*targets)
+    assert jobs["simulate_glide"] == 2 and jobs["simulate_predicted"] == 1 and jobs["simulation_calibrate"] == 1
+    workflow_copy.run(*targets)
+    out = workflow_copy.root / "results" / "simulation"
+    jumps = pd.read_csv(out / "jumps.csv")
+    assert list(jumps.columns) == list(JUMP_COLUMNS)
+    assert sorted(jumps["glide"]) == ["short_fall_nofb", "short_rise"]
+    assert (jumps["f1_hz"].round() == 647).all()
+    dr = pd.read_csv(out / "predicted_dr.csv")
+    assert list(dr.columns) == ["vowel", "direction", "speed", "f1_hz", "t_A", "t_B", "t_a", "t_b", "dr"]
+    assert len(dr) == 4 and set(dr["vowel"]) == {"a"}
+    for glide in ("short_rise", "short_fall_nofb"):
+        for ext in ("wav", "csv", "png"):
+            assert (out / "glides" / f"{glide}.{ext}").stat().st_size > 0
+        traj = pd.read_csv(out / "glides" / f"{glide}.csv")
+        assert {"time_s", "f_tilde_hz", "f0_hz", "glottal_flow_cm3_s", "opening_amplitude_mm"} <= set(traj.columns)
+    for log in ("calibrate", "glide_short_rise", "jumps", "predicted_a", "predicted_dr"):
+        assert (workflow_copy.root / "logs" / "simulation" / f"{log}.log").is_file()
