@@ -89,13 +89,468 @@ recordings:
   min_sample_rate_hz: 16000
 
 # >>> synthetic config
+# The synthetic cohort (issue 3): virtual subjects who imitate the reference glides,
+# synthesised by a source-filter model (results/synthetic/recordings/{subject}/ in the
+# recordings contract, with the true f0 in truth.csv). Unless a paper section is named,
+# every value is a project choice that makes the cohort look like the paper's data
+# ("Data analysis", "Results" Table 1, "Discussion").
+synthetic:
+  # Output rate of the synthetic recordings (>= recordings.min_sample_rate_hz).
+  sample_rate_hz: 16000
+  # Step of the control grid of f0 and amplitude, and of truth.csv (s); must be a whole
+  # number of samples. 5 ms follows every vibrato cycle and jump closely.
+  truth_step_s: 0.005
+  # truth.csv covers each trial from its glide onset to the reference glide's end plus
+  # this (s); it must exceed voice.tail_s's upper end.
+  truth_extent_s: 0.5
+  # Peak level of the whole session after normalisation (full scale = 1).
+  peak_amplitude: 0.5
+  # Room/microphone noise floor over the whole session (dB re full scale, RMS).
+  noise_floor_dbfs: -65.0
+  # Aspiration noise of the voice relative to its level (dB).
+  aspiration_db: -30.0
+  source:
+    # Rosenberg (1971) glottal pulse, drawn per subject: open quotient and speed
+    # quotient ranges (typical modal female voice), the flow derivative (lip
+    # radiation included) summed harmonic by harmonic up to harmonic_cutoff_hz.
+    open_quotient: [0.55, 0.75]
+    speed_quotient: [1.5, 3.0]
+    harmonic_cutoff_hz: 7000.0
+  vocal_tract:
+    # Female formant means F1-F3 of Peterson & Barney (1952), J. Acoust. Soc. Am. 24,
+    # 175-184, Table II (women) as for the cue vowels; F4 is a project choice. Paper,
+    # "Quantification of the jumping pattern": F1 of [i] near 300 Hz, of [ɑ] above 600 Hz.
+    formants_hz:
+      a: [850.0, 1220.0, 2810.0, 4000.0]
+      i: [310.0, 2790.0, 3310.0, 4300.0]
+    # Between-subject scatter of each formant (SD, Hz), drawn once per subject and vowel.
+    formant_sd_hz:
+      a: [50.0, 60.0, 100.0, 150.0]
+      i: [20.0, 100.0, 100.0, 150.0]
+    # F1 is clipped to these ranges (Hz) so that [i] stays near 300 and [ɑ] above 600.
+    f1_range_hz:
+      a: [650.0, 1000.0]
+      i: [270.0, 350.0]
+    # Formant bandwidths after Fant (1972) for a female voice (Hz), F1..F4.
+    bandwidths_hz: [80.0, 100.0, 150.0, 200.0]
+  voice:
+    # Voice onset after the glide onset (s): mean, SD, min, max (reaction to the
+    # countdown beeps).
+    onset_lag_s: [0.12, 0.04, 0.04, 0.25]
+    # Delay of the imitated pitch movement behind the reference (s): mean, SD, min, max.
+    tracking_lag_s: [0.15, 0.05, 0.05, 0.3]
+    # Voice end after the reference glide's end (s): uniform [min, max].
+    tail_s: [0.05, 0.2]
+    # Raised-cosine voice onset and offset (s).
+    onset_ramp_s: 0.03
+    offset_ramp_s: 0.06
+    # Relative duration of the imitated glide: SD and [min, max].
+    duration_scale: [0.05, 0.88, 1.12]
+    # Error of the start and end pitch (cents): SD, clipped at +-max.
+    end_error_cents: [8.0, 15.0]
+    # Overshoot past the end pitch (cents, uniform [min, max]) decaying over decay_s.
+    overshoot_cents: [0.0, 12.0]
+    overshoot_decay_s: 0.08
+    # Rounded corners of the pitch movement: Gaussian smoothing SD (s).
+    corner_s: 0.05
+    # Irregular pace of the glide: a monotone time warp W'(u) = 1 + sum b_k cos(k pi u)
+    # with b_k ~ N(0, sd_k) per trial, k = 1, 2, 3 (|sum b_k| is limited to max_warp),
+    # and b_2 shifted per subject by N(0, subject_sd) (a subject effect on DR).
+    warp_sd: [0.25, 0.55, 0.25]
+    warp_subject_sd: 0.06
+    max_warp: 0.85
+    # Slow pitch drift ("zig-zag", paper Fig. i_glide): Gaussian noise low-passed at
+    # drift_cutoff_hz, SD in cents.
+    drift_cents: 40.0
+    drift_cutoff_hz: 2.5
+    # Vibrato drawn per subject: rate (Hz) and extent (cents, peak) uniform ranges.
+    vibrato_hz: [4.5, 6.5]
+    vibrato_cents: [5.0, 15.0]
+    # The singer's range (Hz): f0 stays inside it, approached smoothly (tanh) over the
+    # last range_knee_cents. It keeps passing glides inside the paper's pitch-analysis
+    # range 200-400 Hz: near its floor Praat's cc pitch misreads an [ɑ] (F1 ~ 850 Hz
+    # dominating) below ~206 Hz as 5/4 f0, and reports nothing above the ceiling
+    # (measured on this synthesiser), so the virtual singers' lowest note is a little
+    # sharp of the guide's 200 Hz (the overshoot at the ends is absorbed here).
+    range_limit_hz: [207.0, 400.0]
+    range_knee_cents: 30.0
+    # Frame-to-frame pitch jitter (cents SD on the control grid).
+    jitter_cents: 1.5
+    # Level of each glide (dB SD) and slow shimmer (dB SD, low-passed like the drift).
+    level_sd_db: 2.0
+    shimmer_db: 0.5
+  locking:
+    # Modal locking near F1 (paper, "Simulation results" and "Discussion"): while the
+    # latent pitch f~0 passes through (F~ - size, F~), f0 sits at F~ = F1 x N(0,
+    # position_sd_cents); the jump between F~ - size and F~ is a smooth accelerated
+    # movement lasting jump_s (uniform [min, max]), not a step. Probability per glide
+    # whose latent pitch crosses F~ (so [ɑ], F1 > 600 Hz, is never perturbed).
+    probability: 0.8
+    # Jump size (Hz): mean, SD, min, max (the paper's numerical experiment: 100 Hz;
+    # the subjects' compensation makes the observed jumps smaller). With the drift and
+    # warp above, these defaults give the cohort's true f0 the statistics of the
+    # paper's Table 1 (benchmarks/synthetic_speed.py: [ɑ] 0.338 +- 0.092, [i] 0.322 +-
+    # 0.107, mixed-model vowel effect -0.016; paper 0.337, 0.320, -0.017).
+    size_hz: [15.0, 6.0, 5.0, 35.0]
+    position_sd_cents: 40.0
+    jump_s: [0.03, 0.07]
+  # Passing subjects: share of glides that are not full (paper, "Data analysis": 8 of
+  # 864 glides excluded); the range at one end stops short of f_A or f_B by an amount
+  # uniform in short_octaves (octaves).
+  not_full_probability: 0.01
+  short_octaves: [0.1, 0.3]
+  # Behaviour profiles (column `synthetic` of the subjects sheet). failure_fraction of a
+  # profile's glides show one of its failures (weights), the others are ordinary glides
+  # (paper, "Data analysis": "most of their productions" show the failure pattern).
+  profiles:
+    pass: {failure_fraction: 0.0, failures: {}}
+    octave: {failure_fraction: 0.8, failures: {octave: 1.0}}
+    static: {failure_fraction: 0.8, failures: {static: 0.7, undulating: 0.3}}
+    undulating: {failure_fraction: 0.8, failures: {undulating: 1.0}}
+    narrow: {failure_fraction: 0.8, failures: {narrow: 1.0}}
+  failures:
+    # "one octave away from the guiding glide signal": -1 an octave below, +1 above.
+    # Praat cc in 200-400 Hz sees almost no voicing in the first (100-200 Hz) and the
+    # guide's pitch (the subharmonic) in the second: only a wider pitch range shows it.
+    octave_shift: -1
+    # Static pitch: held near the onset pitch, offset (cents, SD).
+    static_offset_cents: 100.0
+    # Undulating pitch around the middle of the octave: extent (octaves, uniform) and
+    # rate (Hz, uniform), centre scatter (cents, SD).
+    undulating_octaves: [0.1, 0.25]
+    undulating_hz: [0.6, 1.5]
+    undulating_centre_cents: 60.0
+    # Narrow range: the glide moves this far (octaves, uniform; paper: under a quarter),
+    # and its pitch (drift and vibrato included) stays within margin of the movement.
+    narrow_octaves: [0.04, 0.14]
+    narrow_margin_octaves: 0.04
 # <<< synthetic config
 
 # >>> analysis config
+analysis:
+  # Where the synthetic stage writes the virtual subjects' recordings (same contract as
+  # recordings/; project layout, see README).
+  synthetic_recordings_dir: results/synthetic/recordings
+  window:
+    # "Data analysis": glides are chopped "based on the timing of the guiding signals":
+    # from glide_onset_s to the end of the reference's final constant part, plus these
+    # margins (project choice: subjects lag the reference by a few hundred ms). The
+    # margin is cut at the end of the audio; the glide itself must fit.
+    margin_before_s: 0.0
+    margin_after_s: 0.25
+  pitch:
+    # "Data analysis": Praat "To Pitch (cc)", default parameters, admissible range
+    # 200-400 Hz. Praat's defaults: time step 0 = automatic (0.25 / pitch floor for cc),
+    # 15 candidates, not very accurate, silence 0.03, voicing 0.45, octave cost 0.01,
+    # octave-jump cost 0.35, voiced/unvoiced cost 0.14.
+    time_step_s: null
+    pitch_floor_hz: 200.0
+    pitch_ceiling_hz: 400.0
+    max_number_of_candidates: 15
+    very_accurate: false
+    silence_threshold: 0.03
+    voicing_threshold: 0.45
+    octave_cost: 0.01
+    octave_jump_cost: 0.35
+    voiced_unvoiced_cost: 0.14
+  dr:
+    # "Quantification of the jumping pattern": f_A = gamma * f_low (f_low = the glides'
+    # stimuli.glide.f_low_hz), f_a = gamma f_A, f_b = gamma f_a, f_B = gamma f_b, gamma = 2^(1/5).
+    gamma: 1.148698354997035
+    # "Data analysis": fullness = every one of ten log-equal bands of [f_A, f_B] holds f0.
+    n_bands: 10
+    # How frames become the continuous f0(t) of the DR definition (project choices, the
+    # paper's MATLAB algorithm is unpublished; see modallock.dr): unvoiced runs whose
+    # span between voiced frames is <= max_gap_s are bridged log-linearly, longer gaps
+    # break the intervals; runs of <= octave_max_frames frames an octave (+-
+    # octave_tolerance_cents) off their neighbours are pitch-tracker octave errors:
+    # drop (= unvoiced, then bridged), fix (moved by the octave) or keep. Octave-error
+    # frames are also left out of the fullness bands unless "keep".
+    treatment:
+      max_gap_s: 0.05
+      octave_errors: drop
+      octave_max_frames: 3
+      octave_tolerance_cents: 200.0
+  exclusion:
+    # Project choices: a glide with fewer voiced frames is excluded as "silent";
+    # |sample| >= clip_level counts as clipped, and a glide with more than
+    # max_clipped_fraction of its samples clipped is excluded as "clipped" (1 = never).
+    # "Data analysis": glides that are not full are excluded ("not_full").
+    min_voiced_frames: 20
+    clip_level: 0.999
+    max_clipped_fraction: 1.0
+    # Also exclude a qualified subject's glides that show a failure pattern (the paper
+    # excluded only the 8 non-full glides: false).
+    exclude_failed_glides: false
+  qualification:
+    # "Data analysis": subjects were disqualified when most of their productions were
+    # an octave away from the guide, static or undulating, or ranged less than a quarter
+    # (of the octave). Measured per glide on a wide-range cc pitch track (a 200-400 Hz
+    # track hides an octave-up voice as its subharmonic); project thresholds:
+    pitch:
+      pitch_floor_hz: 75.0
+      pitch_ceiling_hz: 1000.0
+      time_step_s: 0.01
+    # static or undulating (tested first): correlation of log f0 with log f_ref below
+    # this (ordinary glides correlate > 0.95, a pitch held or wobbling near 0).
+    min_reference_correlation: 0.45
+    # octave: |median log2(f0 / f_ref)| >= this (octaves); a pitch that stays near the
+    # onset pitch is up to ~0.6 octave from the reference, an octave-away glide ~1.
+    octave_min_offset_octaves: 0.75
+    # narrow: spread between these quantiles of log2 f0 below a quarter octave.
+    min_range_octaves: 0.25
+    range_quantiles: [0.05, 0.95]
+    # silent (cannot be judged): fewer voiced frames in the wide-range track.
+    min_voiced_frames: 20
+    # "most of their productions": disqualified above this fraction of failed glides.
+    max_failed_fraction: 0.5
+  figures:
+    # Per-subject glide figure (project choice): panels per row and resolution.
+    columns: 10
+    dpi: 90
 # <<< analysis config
 
 # >>> stats config
+# Statistics stage (issue 4; paper, "Quantification of the jumping pattern", "Data
+# analysis", "Results"): Table 1, t-tests, mixed model, on the glides of
+# results/glides/all.csv with included = True.
+stats:
+  # "Quantification of the jumping pattern": DR of a logarithmically linear full glide
+  # without perturbation, the null value of Hypothesis 2.
+  nominal_dr: 0.3333333333333333
+  # Fewest subjects with included glides (a random subject intercept needs >= 2;
+  # project choice, the paper has 8).
+  min_subjects: 2
+  # Decimals of the Markdown Table 1 (the paper prints three).
+  table_digits: 3
+  ttests:
+    # Power of the two-sided test E[DR([ɑ])] = 1/3 ("Results": "the probability of a
+    # Type II Error is still large") against a true shift of power_effect_dr (project
+    # choice: 0.01, i.e. 3 % of the nominal 1/3, a little smaller than the [i] shift
+    # 0.013 the paper found) at level power_alpha; power_target is the power whose
+    # sample size is reported (the conventional 80 %).
+    power_effect_dr: 0.01
+    power_alpha: 0.05
+    power_target: 0.8
+  lme:
+    # statsmodels MixedLM optimisers tried in order (project choice). Not lbfgs: on DR
+    # data it stops at a collapsed fit (subject variance 0) and reports convergence.
+    optimizers: [bfgs, powell, nm]
+    # A fit is accepted only if its log-likelihood is within this of the maximum of the
+    # profiled log-likelihood over the variance ratio (project choice).
+    loglik_tolerance: 1.0e-6
+  model_selection:
+    # Level of the likelihood-ratio tests of the interaction models against the
+    # additive one ("Results": "the interactions were never significant").
+    alpha: 0.05
+
+# Monte Carlo experiment on DR ("Quantification of the jumping pattern"): full,
+# logarithmically linear jump patterns; the rising glide follows f_tilde up to
+# F_tilde - jump_hz, jumps to F_tilde and stays locked there until f_tilde catches up
+# (falling: the same, time reversed); F_tilde ~ N(mu, sigma).
+montecarlo:
+  # Seed of the F_tilde draws (project choice; each (mu, jump) gets its own stream).
+  seed: 20120101
+  # "one million tokens of F_tilde" per mu.
+  n_tokens: 1000000
+  # "mu = 300 Hz ... varying mu": 250, 300, 350 and 600 Hz; "sigma = 50 Hz";
+  # "jump size of 100 Hz".
+  mu_hz: [250.0, 300.0, 350.0, 600.0]
+  sigma_hz: 50.0
+  jump_hz: 100.0
+  # The DR definition: f_low = 200 Hz, gamma = 2^(1/5).
+  f_low_hz: 200.0
+  gamma: 1.148698354997035
+  # Range of the underlying log-linear glide f_tilde (Hz). Project choice: it must
+  # start below f_A - jump (229.7 Hz - the largest jump of the sweep) so that every
+  # jump starts inside the glide; the paper's values need this (a glide clipped to
+  # 200-400 Hz gives E[DR] = 0.368 at mu = 250 Hz instead of 0.354).
+  glide_hz: [25.0, 1600.0]
+  # The figure: E[DR] and SD[DR] over a range of mu and jump sizes (project choice).
+  sweep:
+    mu_start_hz: 150.0
+    mu_stop_hz: 650.0
+    mu_step_hz: 10.0
+    jump_hz: [25.0, 50.0, 100.0, 150.0, 200.0]
+    # Tokens per (mu, jump) point of the figure (MC error of E[DR] < 0.0013).
+    n_tokens: 100000
 # <<< stats config
 
 # >>> simulator config
+# The vowel production model (paper, "The vocal folds model", "Full model of vowel
+# production", "Simulation results"). SI units unless the key names another. Values
+# marked RECONSTRUCTION are not in the paper (they are in works not available here):
+# they were chosen to meet every total and behaviour the paper states, and are not the
+# paper's numbers.
+simulator:
+  # "Numerical realization": time step 20 µs (s), N = 100 piecewise-linear elements.
+  dt_s: 2.0e-5
+  n_elements: 100
+  # Sound speed (m/s; the area-function README's value) and air density (kg/m³).
+  sound_speed_m_s: 350.0
+  air_density_kg_m3: 1.2
+  # Pre-roll simulated before every glide and not written out (project choice, so that
+  # every glide starts from a settled oscillation): constant P for settle_s (s) at the
+  # glide's first f̃0 -- or, for a glide with settle_from_hz, at that f̃0 followed by a
+  # linear ramp of f̃0 to the glide's first one over settle_ramp_s (s). From rest the
+  # oscillation and the β controller settle in about 0.2 s at f̃0 >= 300 Hz.
+  settle_s: 0.3
+  settle_ramp_s: 0.3
+  folds:
+    # "Model parameters": male nominal totals, total vibrating mass m1+m2+m3 (g) and
+    # spring sum k1+k2 at P = 1 (N/m); scaled to the female values 0.1213 g and
+    # 161.3 N/m by M_f = λ^α M_m, K_f = λ^(α−2) K_m with λ = 0.55, α = 2.3.
+    male_total_mass_g: 0.48
+    male_spring_sum_n_m: 193.0
+    scale_lambda: 0.55
+    scale_alpha: 2.3
+    # RECONSTRUCTION: split of the mass into m_j1 (x = L), m_j2 (x = 0), m_j3 (x = L/2)
+    # and of the springs into k_j1, k_j2; symmetric, so that the translational mode is
+    # at sqrt(Σk/Σm)/2π = 184.5 Hz (female, P = 1) next to the paper's nominal 187 Hz.
+    mass_fractions: [0.3, 0.3, 0.4]
+    spring_fractions: [0.5, 0.5]
+    # RECONSTRUCTION (mm): fold thickness L; spring offset l from L/2 (springs at
+    # L/2 ± l, l <= L/2; 2 mm puts the rocking mode at 189.5 Hz, near the translational);
+    # channel width h (the fold length, 12 mm for a female glottis); H0 the rest height
+    # of the wedge at the trachea end; H1 the height at which v_o is defined. With the
+    # volume flow h·H1·v_o entering the tract (tract.inlet_volume_flow_matched), H1 sets
+    # only the counter-pressure moment H1(H0 − H1/2)h/(4L) (the flow through the glottis
+    # is unchanged when C_g ∝ H1, as Hagen–Poiseuille gives): 0.42 mm with H0 = 12 mm is
+    # where the [ø:] stand-in glides lock at F1 and are released (with 1.4 times this
+    # moment f0 stayed locked at F1 to the end of the falling glide; with 0.43 times it,
+    # the feasibility study's H0 = 6 mm, there was frequency pulling but no jump).
+    length_mm: 5.0
+    spring_offset_mm: 2.0
+    width_mm: 12.0
+    h0_mm: 12.0
+    h1_mm: 0.42
+    # RECONSTRUCTION: g, the opening at the superior end at rest (mm); 0.4 mm keeps the
+    # oscillation self-sustained from rest at every P of the glides (0.2 mm: it dies
+    # out at low f0 with feedback).
+    rest_opening_mm: 0.4
+    # RECONSTRUCTION: Hertz impact coefficient k_H (N/m^1.5). Soft (the collision force
+    # at 0.1 mm overlap is ~1 mN, a few % of the spring forces), because stiffer contact
+    # raised f̃0(P = 1) far above the nominal 187 Hz (3e+5 gave 316 Hz).
+    hertz_n_m1_5: 1.0e+3
+  flow:
+    # RECONSTRUCTION: subglottal pressure (Pa). 600 Pa is within speech values (0.4–1 kPa);
+    # 400 Pa gave only frequency pulling, 800 Pa and above locked f0 at F1 over the whole
+    # glide.
+    subglottal_pressure_pa: 600.0
+    # RECONSTRUCTION: C_iner (kg/m⁴). With the volume flow Q = h H1 v_o, Eq. (Vout) reads
+    # C_iner Q̇ = p_sub − C_g Q/(h H1 ΔW1³): C_iner is the inertance of the flow. 1200 kg/m⁴
+    # makes the flow time constant comparable to a period at the typical opening, which
+    # is what transfers energy to the folds (with 300 kg/m⁴ the oscillation did not start).
+    inertia_coefficient_kg_m4: 1200.0
+    # RECONSTRUCTION: C_g (Pa·m²·s), Hagen–Poiseuille 12 μ L H1 = 4.5e-10 for μ = 1.8e-5 Pa·s,
+    # L = 5 mm, H1 = 0.42 mm (rounded down: peak glottal flows of 200–400 cm³/s).
+    loss_coefficient_pa_m2_s: 4.2e-10
+  tract:
+    # "Vocal tract": normalised lip resistance θ. RECONSTRUCTION: 0.1 gives the [ø:]
+    # stand-in an F1 bandwidth of 66 Hz (θ = 1 would be a matched, fully absorbing end).
+    lip_resistance_theta: 0.1
+    # Glottal boundary condition Ψ_s(0) = −κ v_o. true: κ = h·H1/A(0), the volume flow
+    # h·H1·v_o enters the tract (the paper's Ψ_s(0) = −v_o when A(0) = h·H1); false: κ = 1
+    # literally. RECONSTRUCTION: true conserves the volume flow between glottis and tract.
+    inlet_volume_flow_matched: true
+    # Area functions (src/modallock/data/area_functions/SOURCES.md). "oe" is the named
+    # STAND-IN for the paper's [ø:] (Hannukainen et al. 2007, not public): Maeda's [oe]
+    # (male, 19 cm) with every length times 0.80726 (15.34 cm), which puts its lowest
+    # resonance with θ = 0.1 at F1 = 647 Hz (the paper's value), and every area times
+    # 0.1565, so that its glottal-end area A(0) = 0.36 cm² equals the female [i]'s
+    # (Maeda's table starts above the epilarynx with 2.3 cm²; areas do not move the
+    # resonances but set the acoustic load on the glottis, and so the coupling).
+    # "i" and "a": female [i] (F1 312 Hz) and [ɑ] (F1 815 Hz) of Story et al. (1998),
+    # unscaled, for the predicted trajectories of the experiment's glides.
+    vowels:
+      oe: {file: maeda_oe.csv, length_scale: 0.80726, area_scale: 0.1565, standin_for: "[ø:] of the paper (F1 = 647 Hz)"}
+      i: {file: story1998_female_i.csv, length_scale: 1.0}
+      a: {file: story1998_female_A.csv, length_scale: 1.0}
+  damping_controller:
+    # "Model parameters": b_ji = β, adjusted every 100 ms so that the oscillation stays
+    # sustained and stable; plus a proportional term on a 5 ms envelope (project choice:
+    # the 100 ms update alone swings between decay and blow-up). See controls.py.
+    # Target amplitude a* of the opening ΔW1 (mm; RECONSTRUCTION, a female glottal
+    # half-opening of 0.3 mm with closure of ~0.1 mm per cycle).
+    target_amplitude_mm: 0.3
+    beta_initial_kg_s: 0.01
+    # β_s, the least change of β per unit relative amplitude error (kg/s); 0.002 is 2 % of
+    # the critical damping 2·sqrt(k·m) of a fold mode (0.01 made β flip between its clip
+    # values every window, modulating the oscillation). Gains k_P, k_I dimensionless.
+    beta_scale_kg_s: 0.002
+    proportional_gain: 2.0
+    integral_gain: 1.0
+    envelope_s: 0.005
+    update_s: 0.1
+    # β is kept positive (the paper: β > 0) and below a value far above any needed.
+    beta_min_kg_s: 1.0e-4
+    beta_max_kg_s: 1.0
+  stability:
+    # A run stops with an error naming time and state beyond these (project choice:
+    # 10 mm of opening or 100 kPa of counter pressure are unphysical).
+    opening_limit_mm: 10.0
+    pressure_limit_pa: 1.0e+5
+  initial:
+    # Initial outward displacement of the superior ends (mm), to start the oscillation.
+    displacement_mm: 0.1
+  calibration:
+    # f̃0(P) measured with p_c = 0 (project choice: f̃0 ∝ √P does not hold at low P, and
+    # the reconstructed folds are bistable without feedback between about 500 and 800 Hz,
+    # so each direction is calibrated by its own slow glide of P, geometric from p_min to
+    # p_max or back over glide_s after settle_s; f̃0 = median cycle frequency of the opening
+    # in each of n_points log-equal bins of P). The range covers about 180–860 Hz.
+    vowel: oe
+    p_min: 0.5
+    p_max: 22.0
+    n_points: 60
+    settle_s: 0.3
+    glide_s: 6.0
+  tracking:
+    # f0 of the output (lip pressure) by Praat's autocorrelation method (project choice,
+    # as for recordings): frame step (s), range (Hz), voicing threshold, octave-jump cost.
+    time_step_s: 0.005
+    floor_hz: 150.0
+    ceiling_hz: 1000.0
+    voicing_threshold: 0.3
+    octave_jump_cost: 0.35
+  jumps:
+    # Jump detection (project choice): f0 changes by more than jump_min_hz within
+    # jump_window_s; f0 has left f̃0 where |f0/f̃0 − 1| > leave_tolerance; jump_from/to are
+    # medians over jump_context_s before/after. See simulator/jumps.py.
+    jump_min_hz: 40.0
+    jump_window_s: 0.03
+    jump_context_s: 0.02
+    leave_tolerance: 0.04
+    # Sustained: the opening's amplitude in every window of this length stays above
+    # this fraction of the controller's target (the issue's acceptance criterion).
+    sustain_window_s: 0.1
+    sustain_fraction: 0.5
+  # "f0–F1 crossover" (2 s, 350 <-> 810 Hz, f̃0 linear in time, with and without
+  # feedback), "Glides near subharmonics of F1" (187 <-> 390 Hz), and very slow glides
+  # (P nearly constant) for the lower bound of the jump: 16 s over the same range
+  # (project choice: 29 Hz/s, eight times slower than the 2 s glides).
+  glides:
+    oe_rise: {vowel: oe, f_start_hz: 350.0, f_end_hz: 810.0, duration_s: 2.0, feedback: true}
+    oe_fall: {vowel: oe, f_start_hz: 810.0, f_end_hz: 350.0, duration_s: 2.0, feedback: true}
+    oe_rise_nofb: {vowel: oe, f_start_hz: 350.0, f_end_hz: 810.0, duration_s: 2.0, feedback: false}
+    oe_fall_nofb: {vowel: oe, f_start_hz: 810.0, f_end_hz: 350.0, duration_s: 2.0, feedback: false}
+    # oe_sub_rise settles at 300 Hz and ramps down to 187 Hz before it starts: from rest
+    # with feedback at 187 Hz the coupled model does not start (the oscillation decays to
+    # ~0.01 mm, regrows after ~0.5 s at f0 ≈ 137 Hz, and the inferior ends drift until
+    # the run fails after ~1 s at that P); from 300 Hz it settles within 0.3 s.
+    oe_sub_rise: {vowel: oe, f_start_hz: 187.0, f_end_hz: 390.0, duration_s: 2.0, feedback: true,
+                  settle_from_hz: 300.0}
+    oe_sub_fall: {vowel: oe, f_start_hz: 390.0, f_end_hz: 187.0, duration_s: 2.0, feedback: true}
+    oe_slow_rise: {vowel: oe, f_start_hz: 350.0, f_end_hz: 810.0, duration_s: 16.0, feedback: true}
+    oe_slow_fall: {vowel: oe, f_start_hz: 810.0, f_end_hz: 350.0, duration_s: 16.0, feedback: true}
+  # Predicted trajectories: the experiment's glides (config stimuli.glide) over these
+  # vowels, with feedback, one job per vowel.
+  predicted_vowels: [i, a]
+  # Figures: spectrogram window (s), upper frequency (Hz), dynamic range (dB).
+  spectrogram:
+    window_s: 0.03
+    max_hz: 2500.0
+    dynamic_range_db: 60.0
+  # Peak of the normalised lip-pressure WAV, full scale = 1 (project choice).
+  wav_peak: 0.9
 # <<< simulator config

@@ -104,15 +104,415 @@ properties:
 
   # Sections of the later stages; each stage's owner defines its keys here.
   # >>> synthetic schema
-  synthetic: {type: object}
+  # Pairs are [min, max] (uniform draws or ranges), quadruples [mean, sd, min, max]
+  # (clipped normal draws); the order inside them is checked by modallock.synthetic.
+  synthetic:
+    type: object
+    additionalProperties: false
+    required: [sample_rate_hz, truth_step_s, truth_extent_s, peak_amplitude, noise_floor_dbfs, aspiration_db,
+               source, vocal_tract, voice, locking, not_full_probability, short_octaves, profiles, failures]
+    properties:
+      sample_rate_hz: {type: integer, minimum: 16000, maximum: 192000}
+      truth_step_s: {type: number, minimum: 0.0005, maximum: 0.02}
+      truth_extent_s: {type: number, minimum: 0, maximum: 5}
+      peak_amplitude: {type: number, exclusiveMinimum: 0, maximum: 1}
+      noise_floor_dbfs: {type: number, minimum: -140, maximum: -20}
+      aspiration_db: {type: number, minimum: -120, maximum: 0}
+      source:
+        type: object
+        additionalProperties: false
+        required: [open_quotient, speed_quotient, harmonic_cutoff_hz]
+        properties:
+          open_quotient: &syn_pair_unit
+            {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}}
+          speed_quotient: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 10}}
+          harmonic_cutoff_hz: {type: number, minimum: 1000, maximum: 96000}
+      vocal_tract:
+        type: object
+        additionalProperties: false
+        required: [formants_hz, formant_sd_hz, f1_range_hz, bandwidths_hz]
+        properties:
+          formants_hz: &syn_formant_map
+            type: object
+            additionalProperties: false
+            required: [a, i]
+            properties:
+              a: &syn_formant_list {type: array, minItems: 1, maxItems: 8, items: {type: number, minimum: 0, maximum: 8000}}
+              i: *syn_formant_list
+          formant_sd_hz: *syn_formant_map
+          f1_range_hz:
+            type: object
+            additionalProperties: false
+            required: [a, i]
+            properties:
+              a: &syn_pair_hz {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 8000}}
+              i: *syn_pair_hz
+          bandwidths_hz: {type: array, minItems: 1, maxItems: 8, items: {type: number, exclusiveMinimum: 0, maximum: 2000}}
+      voice:
+        type: object
+        additionalProperties: false
+        required: [onset_lag_s, tracking_lag_s, tail_s, onset_ramp_s, offset_ramp_s, duration_scale, end_error_cents,
+                   overshoot_cents, overshoot_decay_s, corner_s, warp_sd, warp_subject_sd, max_warp, drift_cents,
+                   drift_cutoff_hz, vibrato_hz, vibrato_cents, range_limit_hz, range_knee_cents, jitter_cents,
+                   level_sd_db, shimmer_db]
+        properties:
+          onset_lag_s: &syn_quad_s {type: array, minItems: 4, maxItems: 4, items: {type: number, minimum: 0, maximum: 2}}
+          tracking_lag_s: *syn_quad_s
+          tail_s: &syn_pair_s {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 2}}
+          onset_ramp_s: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          offset_ramp_s: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          duration_scale: {type: array, minItems: 3, maxItems: 3, items: {type: number, minimum: 0, maximum: 3}}
+          end_error_cents: &syn_pair_cents {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1200}}
+          overshoot_cents: *syn_pair_cents
+          overshoot_decay_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          corner_s: {type: number, minimum: 0, maximum: 0.5}
+          warp_sd: {type: array, minItems: 1, maxItems: 8, items: {type: number, minimum: 0, maximum: 1}}
+          warp_subject_sd: {type: number, minimum: 0, maximum: 1}
+          max_warp: {type: number, minimum: 0, exclusiveMaximum: 1}
+          drift_cents: {type: number, minimum: 0, maximum: 600}
+          drift_cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 50}
+          vibrato_hz: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 20}}
+          vibrato_cents: *syn_pair_cents
+          range_limit_hz: *syn_pair_hz
+          range_knee_cents: {type: number, minimum: 0, maximum: 600}
+          jitter_cents: {type: number, minimum: 0, maximum: 100}
+          level_sd_db: {type: number, minimum: 0, maximum: 20}
+          shimmer_db: {type: number, minimum: 0, maximum: 10}
+      locking:
+        type: object
+        additionalProperties: false
+        required: [probability, size_hz, position_sd_cents, jump_s]
+        properties:
+          probability: {type: number, minimum: 0, maximum: 1}
+          size_hz: {type: array, minItems: 4, maxItems: 4, items: {type: number, minimum: 0, maximum: 1000}}
+          position_sd_cents: {type: number, minimum: 0, maximum: 1200}
+          jump_s: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+      not_full_probability: {type: number, minimum: 0, maximum: 1}
+      short_octaves: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1}}
+      profiles:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [failure_fraction, failures]
+          properties:
+            failure_fraction: {type: number, minimum: 0, maximum: 1}
+            failures:
+              type: object
+              additionalProperties: false
+              properties:
+                octave: &syn_weight {type: number, minimum: 0}
+                static: *syn_weight
+                undulating: *syn_weight
+                narrow: *syn_weight
+      failures:
+        type: object
+        additionalProperties: false
+        required: [octave_shift, static_offset_cents, undulating_octaves, undulating_hz, undulating_centre_cents,
+                   narrow_octaves, narrow_margin_octaves]
+        properties:
+          octave_shift: {enum: [-1, 1]}
+          static_offset_cents: {type: number, minimum: 0, maximum: 1200}
+          undulating_octaves: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1}}
+          undulating_hz: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 10}}
+          undulating_centre_cents: {type: number, minimum: 0, maximum: 1200}
+          narrow_octaves: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1}}
+          narrow_margin_octaves: {type: number, minimum: 0, maximum: 1}
   # <<< synthetic schema
   # >>> analysis schema
-  analysis: {type: object}
+  analysis:
+    type: object
+    additionalProperties: false
+    required: [synthetic_recordings_dir, window, pitch, dr, exclusion, qualification, figures]
+    properties:
+      synthetic_recordings_dir: {type: string}
+      window:
+        type: object
+        additionalProperties: false
+        required: [margin_before_s, margin_after_s]
+        properties:
+          margin_before_s: {type: number, minimum: 0, maximum: 10}
+          margin_after_s: {type: number, minimum: 0, maximum: 10}
+      pitch:
+        type: object
+        additionalProperties: false
+        required: [time_step_s, pitch_floor_hz, pitch_ceiling_hz, max_number_of_candidates, very_accurate,
+                   silence_threshold, voicing_threshold, octave_cost, octave_jump_cost, voiced_unvoiced_cost]
+        properties:
+          time_step_s: {type: [number, "null"], exclusiveMinimum: 0, maximum: 0.1}
+          pitch_floor_hz: {type: number, minimum: 20, maximum: 2000}
+          pitch_ceiling_hz: {type: number, minimum: 40, maximum: 5000}
+          max_number_of_candidates: {type: integer, minimum: 2, maximum: 100}
+          very_accurate: {type: boolean}
+          silence_threshold: {type: number, minimum: 0, maximum: 1}
+          voicing_threshold: {type: number, minimum: 0, maximum: 1}
+          octave_cost: {type: number, minimum: 0, maximum: 10}
+          octave_jump_cost: {type: number, minimum: 0, maximum: 10}
+          voiced_unvoiced_cost: {type: number, minimum: 0, maximum: 10}
+      dr:
+        type: object
+        additionalProperties: false
+        required: [gamma, n_bands, treatment]
+        properties:
+          gamma: {type: number, exclusiveMinimum: 1, maximum: 2}
+          n_bands: {type: integer, minimum: 1, maximum: 1000}
+          treatment:
+            type: object
+            additionalProperties: false
+            required: [max_gap_s, octave_errors, octave_max_frames, octave_tolerance_cents]
+            properties:
+              max_gap_s: {type: number, minimum: 0}
+              octave_errors: {enum: [drop, fix, keep]}
+              octave_max_frames: {type: integer, minimum: 0, maximum: 100}
+              octave_tolerance_cents: {type: number, minimum: 0, exclusiveMaximum: 600}
+      exclusion:
+        type: object
+        additionalProperties: false
+        required: [min_voiced_frames, clip_level, max_clipped_fraction, exclude_failed_glides]
+        properties:
+          min_voiced_frames: {type: integer, minimum: 1}
+          clip_level: {type: number, exclusiveMinimum: 0, maximum: 1}
+          max_clipped_fraction: {type: number, minimum: 0, maximum: 1}
+          exclude_failed_glides: {type: boolean}
+      qualification:
+        type: object
+        additionalProperties: false
+        required: [pitch, octave_min_offset_octaves, min_reference_correlation, min_range_octaves,
+                   range_quantiles, min_voiced_frames, max_failed_fraction]
+        properties:
+          pitch:
+            type: object
+            additionalProperties: false
+            properties:
+              time_step_s: {type: [number, "null"], exclusiveMinimum: 0, maximum: 0.1}
+              pitch_floor_hz: {type: number, minimum: 20, maximum: 2000}
+              pitch_ceiling_hz: {type: number, minimum: 40, maximum: 5000}
+          octave_min_offset_octaves: {type: number, exclusiveMinimum: 0, maximum: 2}
+          min_reference_correlation: {type: number, minimum: -1, maximum: 1}
+          min_range_octaves: {type: number, minimum: 0, maximum: 2}
+          range_quantiles:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: number, minimum: 0, maximum: 1}
+          min_voiced_frames: {type: integer, minimum: 1}
+          max_failed_fraction: {type: number, minimum: 0, maximum: 1}
+      figures:
+        type: object
+        additionalProperties: false
+        required: [columns, dpi]
+        properties:
+          columns: {type: integer, minimum: 1, maximum: 50}
+          dpi: {type: integer, minimum: 20, maximum: 600}
   # <<< analysis schema
   # >>> stats schema
-  stats: {type: object}
-  montecarlo: {type: object}
+  stats:
+    type: object
+    additionalProperties: false
+    required: [nominal_dr, min_subjects, table_digits, ttests, lme, model_selection]
+    properties:
+      nominal_dr: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      min_subjects: {type: integer, minimum: 2}
+      table_digits: {type: integer, minimum: 1, maximum: 8}
+      ttests:
+        type: object
+        additionalProperties: false
+        required: [power_effect_dr, power_alpha, power_target]
+        properties:
+          power_effect_dr: {type: number, exclusiveMinimum: 0, maximum: 1}
+          power_alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          power_target: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      lme:
+        type: object
+        additionalProperties: false
+        required: [optimizers, loglik_tolerance]
+        properties:
+          optimizers:
+            type: array
+            minItems: 1
+            items: {enum: [bfgs, powell, nm, cg, lbfgs]}
+          loglik_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+      model_selection:
+        type: object
+        additionalProperties: false
+        required: [alpha]
+        properties:
+          alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  montecarlo:
+    type: object
+    additionalProperties: false
+    required: [seed, n_tokens, mu_hz, sigma_hz, jump_hz, f_low_hz, gamma, glide_hz, sweep]
+    properties:
+      seed: {type: integer, minimum: 0}
+      n_tokens: {type: integer, minimum: 2, maximum: 100000000}
+      mu_hz: {type: array, minItems: 1, items: {$ref: "#/$defs/frequency_hz"}}
+      sigma_hz: {type: number, minimum: 0, maximum: 1000}
+      jump_hz: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      f_low_hz: {$ref: "#/$defs/frequency_hz"}
+      gamma: {type: number, exclusiveMinimum: 1, maximum: 2}
+      glide_hz:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {$ref: "#/$defs/frequency_hz"}
+      sweep:
+        type: object
+        additionalProperties: false
+        required: [mu_start_hz, mu_stop_hz, mu_step_hz, jump_hz, n_tokens]
+        properties:
+          mu_start_hz: {$ref: "#/$defs/frequency_hz"}
+          mu_stop_hz: {$ref: "#/$defs/frequency_hz"}
+          mu_step_hz: {type: number, exclusiveMinimum: 0}
+          jump_hz: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1000}}
+          n_tokens: {type: integer, minimum: 2, maximum: 100000000}
   # <<< stats schema
   # >>> simulator schema
-  simulator: {type: object}
+  simulator:
+    type: object
+    additionalProperties: false
+    required: [dt_s, n_elements, sound_speed_m_s, air_density_kg_m3, settle_s, settle_ramp_s, folds, flow, tract,
+               damping_controller, stability, initial, calibration, tracking, jumps, glides,
+               predicted_vowels, spectrogram, wav_peak]
+    properties:
+      dt_s: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+      n_elements: {type: integer, minimum: 4, maximum: 2000}
+      sound_speed_m_s: {type: number, minimum: 200, maximum: 500}
+      air_density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 5}
+      settle_s: {type: number, minimum: 0, maximum: 10}
+      settle_ramp_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+      folds:
+        type: object
+        additionalProperties: false
+        required: [male_total_mass_g, male_spring_sum_n_m, scale_lambda, scale_alpha, mass_fractions,
+                   spring_fractions, length_mm, spring_offset_mm, width_mm, h0_mm, h1_mm,
+                   rest_opening_mm, hertz_n_m1_5]
+        properties:
+          male_total_mass_g: {type: number, exclusiveMinimum: 0, maximum: 10}
+          male_spring_sum_n_m: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
+          scale_lambda: {type: number, exclusiveMinimum: 0, maximum: 2}
+          scale_alpha: {type: number, minimum: 2, maximum: 3}
+          mass_fractions: {type: array, minItems: 3, maxItems: 3, items: {type: number, minimum: 0, maximum: 1}}
+          spring_fractions: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1}}
+          length_mm: {type: number, exclusiveMinimum: 0, maximum: 50}
+          spring_offset_mm: {type: number, minimum: 0, maximum: 25}
+          width_mm: {type: number, exclusiveMinimum: 0, maximum: 50}
+          h0_mm: {type: number, exclusiveMinimum: 0, maximum: 50}
+          h1_mm: {type: number, exclusiveMinimum: 0, maximum: 50}
+          rest_opening_mm: {type: number, minimum: -5, maximum: 5}
+          hertz_n_m1_5: {type: number, minimum: 0}
+      flow:
+        type: object
+        additionalProperties: false
+        required: [subglottal_pressure_pa, inertia_coefficient_kg_m4, loss_coefficient_pa_m2_s]
+        properties:
+          subglottal_pressure_pa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
+          inertia_coefficient_kg_m4: {type: number, exclusiveMinimum: 0}
+          loss_coefficient_pa_m2_s: {type: number, exclusiveMinimum: 0}
+      tract:
+        type: object
+        additionalProperties: false
+        required: [lip_resistance_theta, inlet_volume_flow_matched, vowels]
+        properties:
+          lip_resistance_theta: {type: number, exclusiveMinimum: 0}
+          inlet_volume_flow_matched: {type: boolean}
+          vowels:
+            type: object
+            minProperties: 1
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [file, length_scale]
+              properties:
+                file: {type: string, pattern: "\\.csv$"}
+                length_scale: {type: number, exclusiveMinimum: 0, maximum: 5}
+                area_scale: {type: number, exclusiveMinimum: 0, maximum: 10}
+                standin_for: {type: string}
+      damping_controller:
+        type: object
+        additionalProperties: false
+        required: [target_amplitude_mm, beta_initial_kg_s, beta_scale_kg_s, proportional_gain, integral_gain, envelope_s,
+                   update_s, beta_min_kg_s, beta_max_kg_s]
+        properties:
+          target_amplitude_mm: {type: number, exclusiveMinimum: 0, maximum: 5}
+          beta_initial_kg_s: {type: number, exclusiveMinimum: 0}
+          beta_scale_kg_s: {type: number, exclusiveMinimum: 0}
+          proportional_gain: {type: number, minimum: 0, maximum: 100}
+          integral_gain: {type: number, minimum: 0, maximum: 100}
+          envelope_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          update_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+          beta_min_kg_s: {type: number, exclusiveMinimum: 0}
+          beta_max_kg_s: {type: number, exclusiveMinimum: 0}
+      stability:
+        type: object
+        additionalProperties: false
+        required: [opening_limit_mm, pressure_limit_pa]
+        properties:
+          opening_limit_mm: {type: number, exclusiveMinimum: 0}
+          pressure_limit_pa: {type: number, exclusiveMinimum: 0}
+      initial:
+        type: object
+        additionalProperties: false
+        required: [displacement_mm]
+        properties:
+          displacement_mm: {type: number, minimum: 0, maximum: 5}
+      calibration:
+        type: object
+        additionalProperties: false
+        required: [vowel, p_min, p_max, n_points, settle_s, glide_s]
+        properties:
+          vowel: {type: string}
+          p_min: {type: number, exclusiveMinimum: 0}
+          p_max: {type: number, exclusiveMinimum: 0}
+          n_points: {type: integer, minimum: 3, maximum: 1000}
+          settle_s: {type: number, minimum: 0, maximum: 10}
+          glide_s: {type: number, exclusiveMinimum: 0, maximum: 600}
+      tracking:
+        type: object
+        additionalProperties: false
+        required: [time_step_s, floor_hz, ceiling_hz, voicing_threshold, octave_jump_cost]
+        properties:
+          time_step_s: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          floor_hz: {$ref: "#/$defs/frequency_hz"}
+          ceiling_hz: {$ref: "#/$defs/frequency_hz"}
+          voicing_threshold: {type: number, minimum: 0, maximum: 1}
+          octave_jump_cost: {type: number, minimum: 0, maximum: 10}
+      jumps:
+        type: object
+        additionalProperties: false
+        required: [jump_min_hz, jump_window_s, jump_context_s, leave_tolerance, sustain_window_s, sustain_fraction]
+        properties:
+          jump_min_hz: {type: number, exclusiveMinimum: 0}
+          jump_window_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          jump_context_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          leave_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+          sustain_window_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+          sustain_fraction: {type: number, minimum: 0, maximum: 1}
+      glides:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [vowel, f_start_hz, f_end_hz, duration_s, feedback]
+          properties:
+            vowel: {type: string}
+            f_start_hz: {$ref: "#/$defs/frequency_hz"}
+            f_end_hz: {$ref: "#/$defs/frequency_hz"}
+            duration_s: {type: number, exclusiveMinimum: 0, maximum: 120}
+            feedback: {type: boolean}
+            law: {enum: [linear, log]}
+            settle_from_hz: {$ref: "#/$defs/frequency_hz"}
+      predicted_vowels: {type: array, items: {enum: [a, i]}}
+      spectrogram:
+        type: object
+        additionalProperties: false
+        required: [window_s, max_hz, dynamic_range_db]
+        properties:
+          window_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          max_hz: {$ref: "#/$defs/frequency_hz"}
+          dynamic_range_db: {type: number, exclusiveMinimum: 0, maximum: 200}
+      wav_peak: {type: number, exclusiveMinimum: 0, maximum: 1}
   # <<< simulator schema

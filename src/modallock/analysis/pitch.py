@@ -1,0 +1,109 @@
+"""f0 of every glide of a recording with Praat's "To Pitch (cc)" (paper, "Data analysis").
+
+The paper extracted the vocal pitch "by cross-correlation using Praat (default parameters
+with admissible range from 200 Hz to 400 Hz)" and chopped the trajectories by the timing
+of the guiding signals. Here each glide window (``Recording.trials``) is cut from the
+audio (each WAV is read once) and analysed on its own with Parselmouth's
+``Sound.to_pitch_cc``; every parameter comes from ``config['analysis']['pitch']``.
+Analysing the windows rather than the whole session keeps Praat's silence threshold
+(relative to the loudest sample of the analysed sound) local to each glide, so a cough
+elsewhere does not silence a glide (project choice).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import parselmouth
+
+from .recordings import Recording
+
+F0_COLUMNS = ("trial", "time_s", "f0_hz", "voiced")
+
+
+def pitch_kwargs(pitch_cfg: dict) -> dict:
+    """Keyword arguments of ``parselmouth.Sound.to_pitch_cc`` from a pitch config section."""
+    return {
+        "time_step": None if pitch_cfg["time_step_s"] is None else float(pitch_cfg["time_step_s"]),
+        "pitch_floor": float(pitch_cfg["pitch_floor_hz"]),
+        "max_number_of_candidates": int(pitch_cfg["max_number_of_candidates"]),
+        "very_accurate": bool(pitch_cfg["very_accurate"]),
+        "silence_threshold": float(pitch_cfg["silence_threshold"]),
+        "voicing_threshold": float(pitch_cfg["voicing_threshold"]),
+        "octave_cost": float(pitch_cfg["octave_cost"]),
+        "octave_jump_cost": float(pitch_cfg["octave_jump_cost"]),
+        "voiced_unvoiced_cost": float(pitch_cfg["voiced_unvoiced_cost"]),
+        "pitch_ceiling": float(pitch_cfg["pitch_ceiling_hz"]),
+    }
+
+
+def pitch_track(samples: np.ndarray, sample_rate_hz: float, start_s: float, pitch_cfg: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Praat's cc pitch of one stretch of audio.
+
+    Parameters
+    ----------
+    samples : numpy.ndarray
+        Mono audio (full scale 1).
+    sample_rate_hz : float
+    start_s : float
+        Time of the first sample (s); frame times are on the same axis.
+    pitch_cfg : dict
+        ``config['analysis']['pitch']``-like section.
+
+    Returns
+    -------
+    time_s, f0_hz : numpy.ndarray
+        Frame times (s) and f0 (Hz, NaN where unvoiced). Empty if the stretch is
+        shorter than Praat's analysis window.
+    """
+    kwargs = pitch_kwargs(pitch_cfg)
+    min_len = 3.0 / kwargs["pitch_floor"] + 2.0 / sample_rate_hz  # cc needs three periods of the floor
+    if samples.size / sample_rate_hz < min_len:
+        return np.empty(0), np.empty(0)
+    sound = parselmouth.Sound(np.ascontiguousarray(samples, dtype=np.float64), float(sample_rate_hz), start_time=start_s)
+    pitch = sound.to_pitch_cc(**kwargs)
+    f0 = pitch.selected_array["frequency"].astype(np.float64)
+    f0[f0 <= 0] = np.nan
+    return np.asarray(pitch.xs(), dtype=np.float64), f0
+
+
+def extract_f0(rec: Recording, pitch_cfg: dict, clip_level: float = 0.999) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """f0 of every glide window of a recording, each WAV read once.
+
+    Parameters
+    ----------
+    rec : Recording
+        A validated recording (:func:`~modallock.analysis.recordings.load_recording`).
+    pitch_cfg : dict
+        Pitch parameters (``config['analysis']['pitch']``).
+    clip_level : float
+        ``|sample| >= clip_level`` (full scale 1) counts as clipped.
+
+    Returns
+    -------
+    f0 : pandas.DataFrame
+        ``trial, time_s, f0_hz, voiced``; ``time_s`` from the trial's ``glide_onset_s``,
+        ``f0_hz`` NaN on unvoiced frames.
+    audio : pandas.DataFrame
+        Per trial: ``trial, peak, rms_dbfs, clipped_fraction`` of the window.
+    """
+    parts, stats = [], []
+    for wav, rows in rec.trials.groupby("file", sort=False):
+        samples, fs = rec.read_audio(wav)
+        for row in rows.itertuples(index=False):
+            i0 = int(round(row.window_start_s * fs))
+            i1 = min(samples.size, int(round(row.window_end_s * fs)))
+            x = samples[i0:i1]
+            t, f0 = pitch_track(x, fs, i0 / fs, pitch_cfg)
+            parts.append(pd.DataFrame({"trial": row.trial, "time_s": t - row.glide_onset_s, "f0_hz": f0,
+                                       "voiced": np.isfinite(f0)}))
+            peak = float(np.max(np.abs(x))) if x.size else 0.0
+            rms = float(np.sqrt(np.mean(x**2))) if x.size else 0.0
+            stats.append({"trial": row.trial, "peak": peak,
+                          "rms_dbfs": 20 * np.log10(rms) if rms > 0 else -np.inf,
+                          "clipped_fraction": float(np.mean(np.abs(x) >= clip_level)) if x.size else 0.0})
+    f0 = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=F0_COLUMNS)
+    order = {t: i for i, t in enumerate(rec.trials["trial"])}
+    f0 = f0.sort_values(["trial", "time_s"], key=lambda s: s.map(order) if s.name == "trial" else s,
+                        kind="stable").reset_index(drop=True)
+    return f0[list(F0_COLUMNS)], pd.DataFrame(stats)

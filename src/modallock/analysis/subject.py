@@ -1,0 +1,75 @@
+"""One subject from recording to glide table (the rule ``analyse_subject``), and the
+aggregates over subjects (the rule ``analysis_aggregate``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from .glides import GLIDE_COLUMNS, SUBJECT_COLUMNS, measure_glides, qualify, summarise
+from .pitch import extract_f0
+from .recordings import load_recording
+from .textgrid import glide_textgrid
+
+
+def analyse_subject(subject: str, folder: str | Path, source: str, recordings_cfg: dict, stimuli_cfg: dict,
+                    analysis_cfg: dict, log=None) -> dict:
+    """Validate, extract f0, measure every glide and qualify one subject.
+
+    Parameters
+    ----------
+    subject : str
+    folder : path
+        The subject's recording folder (recordings contract).
+    source : str
+        ``real`` or ``synthetic`` (reported in subjects.csv).
+    recordings_cfg, stimuli_cfg, analysis_cfg : dict
+        ``config['recordings']``, ``config['stimuli']``, ``config['analysis']``.
+
+    Returns
+    -------
+    dict
+        ``f0`` (trial, time_s, f0_hz, voiced), ``glides`` (one row per trial),
+        ``diagnostics``, ``subject`` (one-row DataFrame), ``textgrid`` (str).
+    """
+    rec = load_recording(subject, folder, recordings_cfg, stimuli_cfg, analysis_cfg["window"])
+    if log:
+        log.info("%s: %d trials in %d file(s) validated", subject, len(rec.trials), len(rec.n_frames))
+    clip = float(analysis_cfg["exclusion"]["clip_level"])
+    f0, audio = extract_f0(rec, analysis_cfg["pitch"], clip)
+    wide, _ = extract_f0(rec, {**analysis_cfg["pitch"], **analysis_cfg["qualification"]["pitch"]}, clip)
+    glides, diagnostics = measure_glides(subject, rec.trials, f0, wide, audio, stimuli_cfg, analysis_cfg)
+    glides, row = qualify(subject, source, glides, diagnostics, analysis_cfg["qualification"])
+    if log:
+        log.info("%s: %d frames voiced of %d; %d full, %d excluded; %s", subject, int(f0["voiced"].sum()),
+                 len(f0), int(glides["full"].sum()), int(glides["excluded"].sum()), row["reason"])
+    lengths = {f: rec.n_frames[f] / rec.sample_rate_hz[f] for f in rec.n_frames}
+    return {"f0": f0, "glides": glides, "diagnostics": diagnostics,
+            "subject": pd.DataFrame([row], columns=list(SUBJECT_COLUMNS)),
+            "textgrid": glide_textgrid(rec.trials, glides, lengths)}
+
+
+def write_f0(f0: pd.DataFrame, path: str | Path) -> None:
+    """``results/f0/{subject}.csv``: unvoiced frames have ``voiced = False`` and an empty f0."""
+    f0.to_csv(path, index=False, float_format="%.6f")
+
+
+def write_table(table: pd.DataFrame, path: str | Path) -> None:
+    table.to_csv(path, index=False, float_format="%.6f")
+
+
+def aggregate(glide_paths: list, subject_paths: list) -> dict:
+    """``all.csv``, ``subjects.csv`` and ``summary.csv`` from the per-subject files.
+
+    Returns
+    -------
+    dict
+        ``glides``, ``subjects``, ``summary`` DataFrames.
+    """
+    glides = pd.concat([pd.DataFrame(columns=list(GLIDE_COLUMNS))]
+                       + [pd.read_csv(p, keep_default_na=True) for p in glide_paths], ignore_index=True)
+    glides["exclusion_reason"] = glides["exclusion_reason"].fillna("")
+    subjects = pd.concat([pd.DataFrame(columns=list(SUBJECT_COLUMNS))] + [pd.read_csv(p) for p in subject_paths],
+                         ignore_index=True)
+    return {"glides": glides, "subjects": subjects, "summary": summarise(glides)}
