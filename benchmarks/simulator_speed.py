@@ -1,11 +1,20 @@
 """Real-time factor of the simulator: a 2 s glide, N = 100 elements, 20 µs steps.
 
 Prints the first-call time (numba compile, or loading the cache when it is warm), the
-median wall (and CPU) time of ``--repeats`` runs of the time loop, the CPU time per step
-of the tract (Crank–Nicolson) and of the folds (RK4 + flow) alone, and on the last line
-``real_time_factor=<simulated seconds per wall second>``. One core, compile excluded.
+median, fastest and slowest wall (and CPU) time of ``--repeats`` runs of the time loop
+(the spread shows how much the shared machine disturbed the runs), the CPU time per
+step of the tract (Crank–Nicolson in its eigenbasis, as the loop runs it, and the
+tridiagonal solve it replaces) and of the folds (RK4 + flow) alone, and on the last line
+``real_time_factor=<simulated seconds per median wall second>``. One core, compile
+excluded. Before that, the CPU-time factor (simulated seconds per CPU second), which
+is what an undisturbed core gives; on a shared machine the wall time is longer.
 
-    python benchmarks/simulator_speed.py [--repeats 5]
+What remains per step: the folds (four RK4 stages, each a serial chain of the
+flow's division, the log of the aerodynamic force and the 2x2 solves: latency, not
+arithmetic) a little over half, the modal tract step (2(N + 1) independent
+multiply-adds, vectorised) a third, the controller and the output the rest.
+
+    python benchmarks/simulator_speed.py [--repeats 9]
 """
 
 from __future__ import annotations
@@ -21,12 +30,12 @@ from modallock.config import load_config
 from modallock.simulator import loop
 from modallock.simulator.model import VowelModel
 from modallock.simulator.folds import rk4_step
-from modallock.simulator.tract import cn_step
+from modallock.simulator.tract import cn_step, modal_step
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--repeats", type=int, default=9)
     ap.add_argument("--duration", type=float, default=2.0, help="simulated glide length (s)")
     args = ap.parse_args()
     sim = load_config()["simulator"]
@@ -51,8 +60,9 @@ def main() -> None:
         cpus.append(time.process_time() - c0)
     med, cpu = statistics.median(walls), statistics.median(cpus)
     print(f"{args.duration:g} s glide, N = {sim['n_elements']}, dt = {dt * 1e6:g} µs, {n} steps: median wall "
-          f"{med:.3f} s, CPU {cpu:.3f} s over {args.repeats} runs ({med / n * 1e6:.3f} µs/step wall, "
-          f"{cpu / n * 1e6:.3f} µs/step CPU; wall > CPU means the core was shared)")
+          f"{med:.3f} s (fastest {min(walls):.3f}, slowest {max(walls):.3f}), CPU {cpu:.3f} s over {args.repeats} "
+          f"runs ({med / n * 1e6:.3f} µs/step wall, {cpu / n * 1e6:.3f} µs/step CPU; wall > CPU means the core "
+          f"was shared)")
 
     # breakdown: each element's compiled step alone, in a compiled loop of n steps
     fp, cn = model.folds, model.cn
@@ -64,9 +74,14 @@ def main() -> None:
              model.c_g, model.p_sub, 0.5 * model.rho * fp.width_m * fp.length_m * fp.h1_m**2,
              fp.moment_area_m2, fp.k_hertz, dt)
     x = model.initial_state()
+    y = np.zeros(2 * model.modal.n_modes)
     _tract_loop(2, psi, pi, *targs)
+    _modal_loop(2, y, model.modal.table)
     _fold_loop(2, x, *fargs)
-    for name, fn in (("tract (Crank–Nicolson, N + 1 nodes)", lambda: _tract_loop(n, psi, pi, *targs)),
+    for name, fn in ((f"tract, modal Crank–Nicolson ({model.modal.n_modes} modes; used by the loop)",
+                      lambda: _modal_loop(n, y, model.modal.table)),
+                     ("tract, tridiagonal Crank–Nicolson (N + 1 nodes; replaced)",
+                      lambda: _tract_loop(n, psi, pi, *targs)),
                      ("folds (RK4 with the flow in each stage)", lambda: _fold_loop(n, x, *fargs))):
         c = []
         for _ in range(args.repeats):
@@ -74,6 +89,8 @@ def main() -> None:
             fn()
             c.append(time.process_time() - c0)
         print(f"  {name}: {statistics.median(c) / n * 1e6:.3f} µs/step CPU")
+    print(f"CPU-time real-time factor {args.duration / cpu:.1f} (simulated s per CPU s: what one undisturbed core "
+          f"would give); fastest run {args.duration / min(walls):.1f}")
     print(f"real_time_factor={args.duration / med:.1f}")
 
 
@@ -81,6 +98,12 @@ def main() -> None:
 def _tract_loop(n, psi, pi, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, sg, work):
     for _ in range(n):
         cn_step(psi, pi, 1.0, 1.0, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, sg, work)
+
+
+@njit
+def _modal_loop(n, y, table):
+    for _ in range(n):
+        modal_step(y, 2.0, table)
 
 
 @njit

@@ -554,3 +554,10 @@ simulator:
   # Peak of the normalised lip-pressure WAV, full scale = 1 (project choice).
   wav_peak: 0.9
 # <<< simulator config
+
+report:
+  # Simulated glides drawn as the paper's Fig. "sweeps1"b (first the rise, then the fall,
+  # both with feedback); names of entries of simulator.glides.
+  locking_sketch:
+    rise: oe_rise
+    fall: oe_fall

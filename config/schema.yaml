@@ -516,3 +516,15 @@ properties:
           dynamic_range_db: {type: number, exclusiveMinimum: 0, maximum: 200}
       wav_peak: {type: number, exclusiveMinimum: 0, maximum: 1}
   # <<< simulator schema
+  report:
+    type: object
+    additionalProperties: false
+    required: [locking_sketch]
+    properties:
+      locking_sketch:
+        type: object
+        additionalProperties: false
+        required: [rise, fall]
+        properties:
+          rise: {type: string}
+          fall: {type: string}

@@ -5,7 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from modallock.simulator.flow import SERIES_THRESHOLD, aero_forces, f1_shape, flow_velocity, glottal_load
+from modallock.simulator.flow import (
+    CLOSURE_FLOOR_M, SERIES_THRESHOLD, aero_forces, f1_shape, flow_velocity, glottal_load,
+)
 from modallock.simulator.folds import rk4_step
 from modallock.simulator.model import female_parameters
 
@@ -89,3 +91,21 @@ def test_flow_velocity_vanishes_like_opening_cubed():
     v = [flow_velocity(8.0, d, 0.012, 2e-5, 6.0, 4.2e-10, 600.0) for d in (1e-7, 2e-7)]
     assert v[1] / v[0] == pytest.approx(8.0, rel=1e-3)
     assert flow_velocity(8.0, -1e-6, 0.012, 2e-5, 6.0, 4.2e-10, 600.0) == 0.0
+
+
+def test_load_is_finite_for_vanishing_openings():
+    """No 0/0 for openings down to the smallest doubles: below the floor the glottis counts as closed."""
+    coef, area, k_h, p_c = 0.5 * 1.2 * 0.012 * 0.005 * (4.2e-4) ** 2, 1e-6, 1e3, 300.0
+    for d1 in (1e-12, 1e-19, CLOSURE_FLOOR_M, 1e-200, 5e-324):
+        v = flow_velocity(8.0, d1, 0.012, 2e-5, 6.0, 4.2e-10, 600.0)
+        f = np.array(glottal_load(d1, 0.012, v, p_c, coef, area, k_h))
+        assert np.all(np.isfinite(f)) and np.isfinite(v)
+        assert np.abs(f + [area * p_c, -area * p_c]).max() < 1e-30  # the closed-phase load
+    # the one-division closed form agrees with the textbook expression
+    d1, d2, v = 3e-4, 1.2e-2, 30.0
+    q = coef * v * v / d1**2
+    r = d2 / d1
+    f1 = -1 / (r - 1) + np.log(r) / (r - 1) ** 2
+    fa1, fa2 = glottal_load(d1, d2, v, 0.0, coef, area, k_h)
+    assert fa1 == pytest.approx(q * f1, rel=1e-12)
+    assert fa2 == pytest.approx(q * (-1 / r - f1), rel=1e-12)

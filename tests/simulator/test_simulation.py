@@ -11,6 +11,7 @@ from __future__ import annotations
 import copy
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from modallock.simulator.glides import calibrate, experiment_glides, paper_glides, run_glide, trajectory
@@ -43,7 +44,7 @@ def glides(config):
     sim = config["simulator"]
     cal = calibrate(sim)
     out = {}
-    for name in ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb"):
+    for name in ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb", "oe_sub_rise", "oe_sub_fall"):
         spec = paper_glides(sim)[name]
         model = VowelModel(sim, spec.vowel)
         res, f_tilde = run_glide(sim, spec, cal, model)
@@ -84,7 +85,9 @@ def test_rising_glide_jumps_and_locks_at_f1(glides):
 
 
 @pytest.mark.xfail(strict=True, reason="reconstruction: the rising jump is 99 Hz (518 -> 617 Hz), just under "
-                   "the issue's 100 Hz; f0 then creeps up to F1 within the lock")
+                   "the issue's 100 Hz; f0 then creeps up to F1 within the lock. Stronger coupling lengthens it "
+                   "(theta 0.08: 112 Hz, p_sub 650 Pa: 104 Hz) but also the falling lock, and theta 0.08 lets the "
+                   "falling glide's oscillation fall below the sustain limit: no change clears 100 Hz with margin")
 def test_rising_jump_is_at_least_100_hz(glides):
     row = glides["oe_rise"][2]
     assert row["jump_to_hz"] - row["jump_from_hz"] >= 100.0
@@ -99,7 +102,7 @@ def test_falling_glide_locks_at_f1_and_is_released_below_it(glides):
     assert fall["phi_hz"] > rise["phi_hz"] > 0
 
 
-@pytest.mark.parametrize("name", ["oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb"])
+@pytest.mark.parametrize("name", ["oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb", "oe_sub_rise", "oe_sub_fall"])
 def test_oscillation_stays_sustained(config, glides, name):
     res = glides[name][0]
     jc = config["simulator"]["jumps"]
@@ -123,3 +126,20 @@ def test_experiment_glides_follow_the_stimulus_design(config):
     assert spec.total_s == pytest.approx(3.5)
     t = np.array([0.0, 0.25, 1.75, 3.25, 3.5])
     np.testing.assert_allclose(spec.f_tilde(t), [200, 200, 200 * 2**0.5, 400, 400])
+
+
+def test_a_one_frame_pitch_excursion_is_not_a_jump(config):
+    """A single frame off the track (f0 returns at once) is no jump; a step of f0 is one."""
+    jc = config["simulator"]["jumps"]
+    t = np.arange(200) * 0.005
+    f_tilde = np.linspace(300.0, 400.0, 200)
+    f0 = f_tilde.copy()
+    f0[60] += 150.0  # one-frame excursion
+    traj = pd.DataFrame({"glide": "g", "vowel": "oe", "direction": "rise", "feedback": True, "time_s": t,
+                         "f_tilde_hz": f_tilde, "f0_hz": f0})
+    assert analyse_glide(traj, 647.0, jc)["n_jumps"] == 0
+    f0[120:] += 150.0  # a real jump, held
+    row = analyse_glide(traj.assign(f0_hz=f0), 647.0, jc)
+    assert row["n_jumps"] == 1
+    # 150 Hz plus the glide of f̃0 across the context windows
+    assert row["jump_to_hz"] - row["jump_from_hz"] == pytest.approx(150.0, abs=10.0)

@@ -8,7 +8,8 @@ import pytest
 
 from modallock.simulator.model import AREA_DIR, VowelModel, load_vowel
 from modallock.simulator.tract import (
-    AreaFunction, assemble, cn_step, crank_nicolson, energy, read_area_function, resonances, resonances_open,
+    AreaFunction, assemble, cn_step, crank_nicolson, energy, modal_crank_nicolson, modal_step, read_area_function,
+    resonances, resonances_open,
 )
 
 C = 350.0
@@ -83,3 +84,34 @@ def test_bad_area_table_names_file_and_row(tmp_path):
     bad.write_text("section,distance_from_glottis_cm,length_cm,area_cm2\n1,0.5,1.0,2.0\n2,1.5,1.0,-1\n")
     with pytest.raises(ValueError, match=r"bad.csv, row 2: area_cm2"):
         read_area_function(bad)
+
+
+def test_modal_crank_nicolson_is_the_same_map_as_the_tridiagonal_solve(config):
+    """The loop's eigenbasis form of the tract step reproduces :func:`cn_step` to round-off."""
+    model = VowelModel(config["simulator"], "oe")
+    cn, mc = model.cn, model.modal
+    n, dt = model.fem.n_nodes, model.dt
+    assert mc.n_modes == n + 1  # 2(N + 1) real dimensions: no mode dropped
+    # a glottal-pulse-like input: half-wave rectified 400 Hz with a DC part, 0.4 s
+    t = dt * np.arange(20001)
+    v = 20.0 * np.maximum(np.sin(2 * np.pi * 400 * t), 0.0) ** 2
+    psi, pi, work = np.zeros(n), np.zeros(n), np.empty(n)
+    y = mc.to_modal(psi, pi)
+    ref, got = np.empty((len(t) - 1, 2)), np.empty((len(t) - 1, 2))
+    for i in range(len(t) - 1):
+        cn_step(psi, pi, v[i], v[i + 1], cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub, cn.s_cprime, cn.s_inv,
+                cn.s_low, dt, cn.c2, cn.source_gain, work)
+        ref[i] = pi[0], pi[-1]
+        got[i] = modal_step(y, v[i] + v[i + 1], mc.table)
+    assert np.abs(ref).max() > 0
+    assert np.abs(got - ref).max() < 1e-9 * np.abs(ref).max()
+    psi_m, pi_m = mc.from_modal(y)
+    np.testing.assert_allclose(pi_m, pi, rtol=0, atol=1e-9 * np.abs(pi).max())
+    # Ψ itself only up to round-off of its (growing) mean: compare the deviations
+    np.testing.assert_allclose(psi_m - psi_m.mean(), psi - psi.mean(), rtol=0, atol=1e-8 * np.abs(psi).max())
+
+
+def test_modal_form_refuses_the_closed_lossless_tract(config):
+    fem = assemble(load_vowel(config["simulator"], "oe"), 100, C)
+    with pytest.raises(ValueError, match="not diagonalisable"):
+        modal_crank_nicolson(crank_nicolson(fem, np.inf, 2e-5), fem.n_nodes)

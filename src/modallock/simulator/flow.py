@@ -20,6 +20,16 @@ Limits (no division by zero, no NaN):
   ``e = 0``; for ``|e| < 0.01`` its Taylor series ``−1/2 + e/3 − e²/4 + e³/5 − …`` (to
   ``e⁶``, error below ``1e-15``) is used. ``F_A,1 + F_A,2 = −½ρv_o² h L H1²/(ΔW1 ΔW2)``
   exactly, so ``f2 = −1/r − f1``.
+* vanishing openings: an opening below :data:`CLOSURE_FLOOR_M` (1e-20 m, ten orders
+  of magnitude below an atom) counts as closed (``v_o = 0``, load continuous: the open
+  load there is ~``ΔW1⁴`` ≈ 1e-80 of its typical value). This keeps every product and
+  quotient of the openings in floating-point range, so the load cannot become 0/0.
+
+For speed the open-phase load is evaluated with two independent divisions (they run
+side by side) and one log: with ``D = ΔW2 − ΔW1`` and ``t = 1/(ΔW1 ΔW2 D)``,
+``q f1 = ½ρ v² h L H1² (−ΔW2 t + ln(r) (ΔW1 ΔW2 t)²)`` and
+``q f2 = −½ρ v² h L H1² D t − q f1``; the same quantities as above, rearranged (they
+differ by rounding only).
 """
 
 from __future__ import annotations
@@ -29,6 +39,8 @@ from numba import njit
 
 #: |r − 1| below which the series of f1 replaces the closed form.
 SERIES_THRESHOLD = 1e-2
+#: Openings (m) below this count as closed (see the module docstring).
+CLOSURE_FLOOR_M = 1e-20
 
 
 @njit(cache=True, inline="always")
@@ -57,9 +69,20 @@ def flow_velocity(v_old, d1, d2, dt, inertance, c_g, p_sub):
     p_sub : float
         Subglottal pressure (Pa).
     """
-    if d1 <= 0.0 or d2 <= 0.0:
+    if d1 <= CLOSURE_FLOOR_M or d2 <= CLOSURE_FLOOR_M:
         return 0.0
-    return (v_old + dt * p_sub / inertance) / (1.0 + dt * c_g / (inertance * d1 * d1 * d1))
+    return flow_velocity_open(v_old + dt * p_sub / inertance, dt * c_g / inertance, d1)
+
+
+@njit(cache=True, inline="always")
+def flow_velocity_open(drive, loss, d1):
+    """Backward-Euler ``v_o = drive / (1 + loss/ΔW1³)``, written ``drive ΔW1³/(ΔW1³ + loss)``.
+
+    ``drive = v_old + dt p_sub / (C_iner h H1)`` (m/s), ``loss = dt C_g / (C_iner h H1)``
+    (m³): both constant within a time step, so the loop computes them once per step.
+    """
+    c = d1 * d1 * d1
+    return drive * c / (c + loss)
 
 
 @njit(cache=True, inline="always")
@@ -87,15 +110,33 @@ def glottal_load(d1, d2, v, p_c, aero_coef, moment_area, k_hertz):
         Hertz impact coefficient k_H (N/m^{3/2}).
     """
     mp = moment_area * p_c
-    if d1 > 0.0 and d2 > 0.0:
-        q = aero_coef * v * v / (d1 * d1)
-        r = d2 / d1
-        f1 = f1_shape(r)
-        f2 = -1.0 / r - f1
-        return q * f1 - mp, q * f2 + mp
+    if d1 > CLOSURE_FLOOR_M and d2 > CLOSURE_FLOOR_M:
+        a1, a2 = open_load(d1, d2, v, aero_coef)
+        return a1 - mp, a2 + mp
     if d1 < 0.0:
-        return k_hertz * (-d1) ** 1.5 - mp, mp
+        return k_hertz * (-d1) * np.sqrt(-d1) - mp, mp
     return -mp, mp
+
+
+@njit(cache=True, inline="always")
+def open_load(d1, d2, v, aero_coef):
+    """``(q f1(r), q f2(r))`` (N) of Eq. (aeroforces) for openings ``d1, d2 > 0`` (m).
+
+    Two divisions in the closed-form branch (see the module docstring); the series of
+    :func:`f1_shape` where ``|ΔW2/ΔW1 − 1| < SERIES_THRESHOLD``.
+    """
+    dd = d2 - d1
+    c = aero_coef * v * v
+    if abs(dd) < SERIES_THRESHOLD * d1:
+        inv1 = 1.0 / d1
+        q = c * inv1 * inv1
+        f1 = f1_shape(d2 * inv1)
+        return q * f1, q * (-d1 / d2 - f1)
+    t = 1.0 / (d1 * d2 * dd)
+    r = d2 / d1  # its own division: runs beside t's, and shortens the path to the log
+    u = d1 * d2 * t  # 1/D
+    qf1 = c * (-d2 * t + np.log(r) * u * u)
+    return qf1, -c * dd * t - qf1
 
 
 def aero_forces(d1, d2, v, p_c, rho, h, length, h1, h0):

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .flow import flow_velocity, glottal_load
+from .flow import CLOSURE_FLOOR_M, flow_velocity_open, glottal_load
 
 
 def mass_matrix(m1: float, m2: float, m3: float) -> np.ndarray:
@@ -93,46 +93,62 @@ class FoldParameters:
 
 
 @njit(cache=True)
-def fold_rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, v_old, p_c, dt, mi, kk,
-             g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz):
+def fold_rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, drive, loss, p_c, m00, m01, m10, m11,
+             k00, k01, k10, k11, g, h0, aero_coef, moment_area, k_hertz):
     """Right-hand side of the folds' first-order system; returns the 8 derivatives.
 
-    State ``x = (w11, w12, w21, w22, ẇ11, ẇ12, ẇ21, ẇ22)`` (m, m/s). ``mi`` is the 2x2
-    inverse mass matrix, ``kk`` the stiffness at P = 1 (both folds alike). The flow
-    velocity is the backward-Euler value from ``v_old`` at this state's opening.
+    State ``x = (w11, w12, w21, w22, ẇ11, ẇ12, ẇ21, ẇ22)`` (m, m/s). ``m..`` are the
+    entries of the 2x2 inverse mass matrix, ``k..`` of the stiffness at P = 1 (both folds
+    alike). The flow velocity is the backward-Euler value at this state's opening,
+    from ``drive = v_old + dt p_sub/(C_iner h H1)`` and ``loss = dt C_g/(C_iner h H1)``
+    (see :func:`.flow.flow_velocity_open`).
     """
     d1 = x2 - x0 + g
     d2 = x3 - x1 + h0
-    v = flow_velocity(v_old, d1, d2, dt, inertance, c_g, p_sub)
+    if d1 > CLOSURE_FLOOR_M and d2 > CLOSURE_FLOOR_M:
+        v = flow_velocity_open(drive, loss, d1)
+    else:
+        v = 0.0
     f1, f2 = glottal_load(d1, d2, v, p_c, aero_coef, moment_area, k_hertz)
     # fold 1: M a = −F − β ẇ − P K w
-    r0 = -f1 - beta * x4 - p * (kk[0, 0] * x0 + kk[0, 1] * x1)
-    r1 = -f2 - beta * x5 - p * (kk[1, 0] * x0 + kk[1, 1] * x1)
-    r2 = f1 - beta * x6 - p * (kk[0, 0] * x2 + kk[0, 1] * x3)
-    r3 = f2 - beta * x7 - p * (kk[1, 0] * x2 + kk[1, 1] * x3)
-    a0 = mi[0, 0] * r0 + mi[0, 1] * r1
-    a1 = mi[1, 0] * r0 + mi[1, 1] * r1
-    a2 = mi[0, 0] * r2 + mi[0, 1] * r3
-    a3 = mi[1, 0] * r2 + mi[1, 1] * r3
+    r0 = -f1 - beta * x4 - p * (k00 * x0 + k01 * x1)
+    r1 = -f2 - beta * x5 - p * (k10 * x0 + k11 * x1)
+    r2 = f1 - beta * x6 - p * (k00 * x2 + k01 * x3)
+    r3 = f2 - beta * x7 - p * (k10 * x2 + k11 * x3)
+    a0 = m00 * r0 + m01 * r1
+    a1 = m10 * r0 + m11 * r1
+    a2 = m00 * r2 + m01 * r3
+    a3 = m10 * r2 + m11 * r3
     return x4, x5, x6, x7, a0, a1, a2, a3
 
 
 @njit(cache=True)
 def rk4_step(x, p0, pm, p1, beta, v_old, p_c, dt, mi, kk,
              g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz):
-    """One classical RK4 step of the folds in place (P at the start, middle, end of the step)."""
-    a = (g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz)
-    k1 = fold_rhs(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], p0, beta, v_old, p_c, dt, mi, kk, *a)
+    """One classical RK4 step of the folds in place (P at the start, middle, end of the step).
+
+    ``mi`` is the 2x2 inverse mass matrix (1/kg), ``kk`` the stiffness at P = 1 (N/m),
+    ``inertance = C_iner h H1`` (kg/m²); ``v_old`` the flow velocity at the start of the step.
+    """
+    drive = v_old + dt * p_sub / inertance
+    loss = dt * c_g / inertance
+    a = (drive, loss, p_c, mi[0, 0], mi[0, 1], mi[1, 0], mi[1, 1], kk[0, 0], kk[0, 1], kk[1, 0], kk[1, 1],
+         g, h0, aero_coef, moment_area, k_hertz)
+    x0, x1, x2, x3, x4, x5, x6, x7 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]
     h = 0.5 * dt
-    k2 = fold_rhs(x[0] + h * k1[0], x[1] + h * k1[1], x[2] + h * k1[2], x[3] + h * k1[3],
-                  x[4] + h * k1[4], x[5] + h * k1[5], x[6] + h * k1[6], x[7] + h * k1[7],
-                  pm, beta, v_old, p_c, dt, mi, kk, *a)
-    k3 = fold_rhs(x[0] + h * k2[0], x[1] + h * k2[1], x[2] + h * k2[2], x[3] + h * k2[3],
-                  x[4] + h * k2[4], x[5] + h * k2[5], x[6] + h * k2[6], x[7] + h * k2[7],
-                  pm, beta, v_old, p_c, dt, mi, kk, *a)
-    k4 = fold_rhs(x[0] + dt * k3[0], x[1] + dt * k3[1], x[2] + dt * k3[2], x[3] + dt * k3[3],
-                  x[4] + dt * k3[4], x[5] + dt * k3[5], x[6] + dt * k3[6], x[7] + dt * k3[7],
-                  p1, beta, v_old, p_c, dt, mi, kk, *a)
+    a0, a1, a2, a3, a4, a5, a6, a7 = fold_rhs(x0, x1, x2, x3, x4, x5, x6, x7, p0, beta, *a)
+    b0, b1, b2, b3, b4, b5, b6, b7 = fold_rhs(x0 + h * a0, x1 + h * a1, x2 + h * a2, x3 + h * a3,
+                                              x4 + h * a4, x5 + h * a5, x6 + h * a6, x7 + h * a7, pm, beta, *a)
+    c0, c1, c2, c3, c4, c5, c6, c7 = fold_rhs(x0 + h * b0, x1 + h * b1, x2 + h * b2, x3 + h * b3,
+                                              x4 + h * b4, x5 + h * b5, x6 + h * b6, x7 + h * b7, pm, beta, *a)
+    e0, e1, e2, e3, e4, e5, e6, e7 = fold_rhs(x0 + dt * c0, x1 + dt * c1, x2 + dt * c2, x3 + dt * c3,
+                                              x4 + dt * c4, x5 + dt * c5, x6 + dt * c6, x7 + dt * c7, p1, beta, *a)
     s = dt / 6.0
-    for i in range(8):
-        x[i] += s * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    x[0] = x0 + s * (a0 + 2.0 * b0 + 2.0 * c0 + e0)
+    x[1] = x1 + s * (a1 + 2.0 * b1 + 2.0 * c1 + e1)
+    x[2] = x2 + s * (a2 + 2.0 * b2 + 2.0 * c2 + e2)
+    x[3] = x3 + s * (a3 + 2.0 * b3 + 2.0 * c3 + e3)
+    x[4] = x4 + s * (a4 + 2.0 * b4 + 2.0 * c4 + e4)
+    x[5] = x5 + s * (a5 + 2.0 * b5 + 2.0 * c5 + e5)
+    x[6] = x6 + s * (a6 + 2.0 * b6 + 2.0 * c6 + e6)
+    x[7] = x7 + s * (a7 + 2.0 * b7 + 2.0 * c7 + e7)

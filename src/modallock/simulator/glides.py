@@ -5,8 +5,16 @@ frequency of the folds without the counter pressure -- is linear in time. ``f̃0
 measured here by slow glides of P with ``p_c = 0``, one per direction
 (:func:`calibrate`), and P(t) is its inverse applied to the intended ``f̃0(t)``
 (:class:`~.controls.PitchSchedule`). Every
-run starts with ``settle_s`` of constant P at the glide's first ``f̃0`` (not written
-out), so that the oscillation and the β controller have settled when the glide begins.
+run starts from a settled oscillation: a pre-roll that is not written out holds P
+constant for ``settle_s`` at the glide's first ``f̃0``, so that the oscillation and the β
+controller have settled when the glide begins. A glide whose first ``f̃0`` is one at
+which the coupled model does not start from rest may name a ``settle_from_hz``: the
+pre-roll then holds that ``f̃0`` and glides linearly down (or up) to the first ``f̃0``
+over ``settle_ramp_s``. (Over the [ø:] stand-in, started from rest with feedback at
+187 Hz the oscillation decays to about 0.01 mm, regrows only after about 0.5 s with
+f0 near 137 Hz, far below f̃0, and the inferior ends drift until the run fails after
+about 1 s at that P; started at 300 Hz it settles within 0.3 s and stays sustained
+through the ramp down to 187 Hz and the whole glide.)
 """
 
 from __future__ import annotations
@@ -105,6 +113,8 @@ class GlideSpec:
         Counter pressure on or off.
     constant_s : float
         Constant ``f̃0`` before and after the gliding part (s; the experiment's 0.25 s).
+    settle_from_hz : float, optional
+        ``f̃0`` (Hz) at which the pre-roll starts (default: ``f_start_hz``).
     """
 
     name: str
@@ -115,6 +125,7 @@ class GlideSpec:
     law: str = "linear"
     feedback: bool = True
     constant_s: float = 0.0
+    settle_from_hz: float | None = None
 
     @property
     def direction(self) -> str:
@@ -140,7 +151,8 @@ def paper_glides(sim_cfg: dict) -> dict[str, GlideSpec]:
     for name, g in sim_cfg["glides"].items():
         out[name] = GlideSpec(name=name, vowel=g["vowel"], f_start_hz=float(g["f_start_hz"]),
                               f_end_hz=float(g["f_end_hz"]), duration_s=float(g["duration_s"]),
-                              law=g.get("law", "linear"), feedback=bool(g["feedback"]))
+                              law=g.get("law", "linear"), feedback=bool(g["feedback"]),
+                              settle_from_hz=(float(g["settle_from_hz"]) if "settle_from_hz" in g else None))
     return out
 
 
@@ -167,14 +179,27 @@ def experiment_glides(stimuli_cfg: dict, vowel: str) -> dict[str, GlideSpec]:
 
 def run_glide(sim_cfg: dict, spec: GlideSpec, calibration: pd.DataFrame,
               model: VowelModel | None = None) -> tuple[SimulationResult, np.ndarray]:
-    """Simulate ``spec``; return the result (settling part removed, time from 0) and f̃0 per step."""
+    """Simulate ``spec``; return the result (pre-roll removed, time from 0) and f̃0 per step.
+
+    The pre-roll -- ``simulator.settle_s`` at ``spec.settle_from_hz`` (default the first
+    ``f̃0``), then, if that differs from the first ``f̃0``, a linear ramp to it over
+    ``simulator.settle_ramp_s`` -- is simulated with the glide's feedback setting and
+    discarded; see the module docstring.
+    """
     model = model or VowelModel(sim_cfg, spec.vowel)
     sched = schedule_from(calibration, spec.direction)
     dt = model.dt
-    n_settle = int(round(sim_cfg["settle_s"] / dt))
+    f_first = float(spec.f_tilde(0.0))
+    f_from = f_first if spec.settle_from_hz is None else float(spec.settle_from_hz)
+    n_ramp = int(round(sim_cfg["settle_ramp_s"] / dt)) if f_from != f_first else 0
+    n_settle = int(round(sim_cfg["settle_s"] / dt)) + n_ramp
     n_glide = int(round(spec.total_s / dt))
     t = dt * np.arange(-n_settle, n_glide + 1)
     f_tilde = spec.f_tilde(t)
+    if n_ramp:
+        n_hold = n_settle - n_ramp
+        f_tilde[:n_hold] = f_from
+        f_tilde[n_hold:n_settle] = f_from + (f_first - f_from) * np.arange(n_ramp) / n_ramp
     res = model.simulate(sched.p_of(f_tilde), feedback=spec.feedback)
     keep = slice(n_settle, None)
     out = SimulationResult(

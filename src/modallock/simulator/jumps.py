@@ -5,7 +5,9 @@ released. On the analysis frames of a trajectory:
 
 * a *jump* is a change of f0 by more than ``jump_min_hz`` within ``jump_window_s``
   (consecutive detections merge into one); ``jump_from_hz`` / ``jump_to_hz`` are the
-  median f0 over ``jump_context_s`` before / after it;
+  median f0 over ``jump_context_s`` before / after it. A detection whose two medians
+  differ by less than ``jump_min_hz`` is a one-frame excursion of the pitch track
+  (f0 returns to where it was), not a jump, and is not counted;
 * f0 has *left* ``f̃0`` where ``|f0/f̃0 − 1| > leave_tolerance``; the *lock* is the
   maximal run of such frames on the upper side of the first jump -- after an upward
   jump, before a downward one: ``lock_f0_hz`` is its median f0, ``lock_duration_s``
@@ -67,18 +69,22 @@ def analyse_glide(traj: pd.DataFrame, f1_hz: float, cfg: dict) -> dict:
         "feedback": bool(traj["feedback"].iloc[0]), "f_tilde_start_hz": ft[0], "f_tilde_end_hz": ft[-1],
         "duration_s": t[-1] - t[0], "f1_hz": f1_hz,
     }
-    jumps = find_jumps(t, f, cfg["jump_min_hz"], cfg["jump_window_s"])
+    ctx = cfg["jump_context_s"]
+
+    def context(a, b):
+        before = (t >= t[a] - ctx) & (t <= t[a])
+        after = (t >= t[b]) & (t <= t[b] + ctx)
+        return float(np.nanmedian(f[before])), float(np.nanmedian(f[after]))
+
+    jumps = [(a, b) for a, b in find_jumps(t, f, cfg["jump_min_hz"], cfg["jump_window_s"])
+             if abs(np.subtract(*context(a, b))) > cfg["jump_min_hz"]]
     row["n_jumps"] = len(jumps)
     for key in JUMP_COLUMNS[9:]:
         row[key] = np.nan
     if not jumps:
         return row
     a, b = jumps[0]
-    ctx = cfg["jump_context_s"]
-    before = (t >= t[a] - ctx) & (t <= t[a])
-    after = (t >= t[b]) & (t <= t[b] + ctx)
-    row["jump_from_hz"] = float(np.nanmedian(f[before]))
-    row["jump_to_hz"] = float(np.nanmedian(f[after]))
+    row["jump_from_hz"], row["jump_to_hz"] = context(a, b)
     left = np.abs(f / ft - 1.0) > cfg["leave_tolerance"]
     left &= np.isfinite(f)
     # the lock is on the upper side of the jump: the run of "left" frames after an

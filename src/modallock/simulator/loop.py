@@ -6,8 +6,9 @@ One step of ``dt``, from the state at ``t_n``:
    the counter pressure ``p_c(t_n)`` (0 without feedback) and, in each stage, the
    backward-Euler flow velocity at that stage's opening;
 2. flow: ``v_o(t_{n+1})`` by backward Euler at the new opening ``ΔW1(t_{n+1})``;
-3. tract: Crank–Nicolson with the source ``(v_o(t_n) + v_o(t_{n+1}))/2``; then
-   ``p_c(t_{n+1}) = ρ Ψ_t(0)`` and the lip pressure ``ρ Ψ_t(ℓ)``;
+3. tract: Crank–Nicolson with the source ``(v_o(t_n) + v_o(t_{n+1}))/2``, run in its
+   eigenbasis (:func:`.tract.modal_step`, the same map as the tridiagonal solve of
+   :func:`.tract.cn_step`); then ``p_c(t_{n+1}) = ρ Ψ_t(0)`` and the lip pressure ``ρ Ψ_t(ℓ)``;
 4. the β controller (see :mod:`.controls`).
 
 A non-finite state, an opening beyond ``opening_limit`` or a pressure beyond
@@ -22,7 +23,7 @@ from numba import njit
 
 from .folds import rk4_step
 from .flow import flow_velocity
-from .tract import cn_step
+from .tract import modal_step
 
 #: Columns of the per-step output array.
 OUT_COLUMNS = ("opening_m", "flow_velocity_m_s", "lip_pressure_pa", "counter_pressure_pa", "beta_kg_s", "amplitude_m")
@@ -30,9 +31,8 @@ STATUS_OK, STATUS_NONFINITE, STATUS_OPENING, STATUS_PRESSURE = 0, 1, 2, 3
 
 
 @njit(cache=True)
-def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance, c_g, p_sub,
-             aero_coef, moment_area, k_hertz, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low,
-             c2, source_gain, ctrl, opening_limit, pressure_limit, out):
+def run_loop(x, v, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance, c_g, p_sub,
+             aero_coef, moment_area, k_hertz, modal, ctrl, opening_limit, pressure_limit, out):
     """Advance the coupled model ``len(p_steps) − 1`` steps; fill ``out`` (n_steps x 6).
 
     Parameters
@@ -41,12 +41,17 @@ def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance
         Fold state (m, m/s), updated in place.
     v : float
         Initial flow velocity (m/s).
-    psi, pi : ndarray
-        Tract state Ψ, Ψ_t at the FEM nodes, updated in place.
+    y : ndarray (2 n_modes,)
+        Modal coordinates of the tract (:meth:`.tract.ModalCrankNicolson.to_modal`),
+        updated in place.
+    pi0 : float
+        Initial Ψ_t at the glottis (m²/s²).
     p_steps : ndarray
         P at each time level ``t_0 … t_n``.
     feedback : bool
         ``False`` sets ``p_c = 0`` in the fold equations (no filter–source feedback).
+    modal : ndarray (8, n_modes)
+        :attr:`.tract.ModalCrankNicolson.table`.
     ctrl : ndarray (9,)
         :meth:`DampingController.as_array`.
 
@@ -58,9 +63,10 @@ def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance
         The last step completed.
     v : float
         Final flow velocity (m/s).
+    beta_i : float
+        Final integral part β_I of the damping (kg/s).
     """
     n_steps = p_steps.shape[0] - 1
-    work = np.empty_like(psi)
     target = ctrl[0]
     beta_i = ctrl[1]
     kp = ctrl[2]
@@ -70,6 +76,7 @@ def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance
     beta_min = ctrl[6]
     beta_max = ctrl[7]
     beta_scale = ctrl[8]
+    inv_target = 1.0 / target
     beta = min(max(beta_i, beta_min), beta_max)
     dmax = -1e30
     dmin = 1e30
@@ -77,9 +84,8 @@ def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance
     err_sum = 0.0
     block = 0
     k_env = 0
-    last = psi.shape[0] - 1
     for n in range(n_steps):
-        p_c = rho * pi[0] if feedback else 0.0
+        p_c = rho * pi0 if feedback else 0.0
         p0 = p_steps[n]
         p1 = p_steps[n + 1]
         rk4_step(x, p0, 0.5 * (p0 + p1), p1, beta, v, p_c, dt, mi, kk,
@@ -87,8 +93,7 @@ def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance
         d1 = x[2] - x[0] + g
         d2 = x[3] - x[1] + h0
         v_new = flow_velocity(v, d1, d2, dt, inertance, c_g, p_sub)
-        cn_step(psi, pi, v, v_new, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, source_gain,
-                work)
+        pi0, pil = modal_step(y, v + v_new, modal)
         v = v_new
         # β controller
         if d1 > dmax:
@@ -98,7 +103,7 @@ def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance
         k_env += 1
         if k_env == n_env:
             amp = 0.5 * (dmax - dmin)
-            rel = (amp - target) / target
+            rel = (amp - target) * inv_target
             err_sum += rel
             block += 1
             if block == n_blocks:
@@ -112,17 +117,17 @@ def run_loop(x, v, psi, pi, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance
             dmin = 1e30
         out[n, 0] = d1
         out[n, 1] = v
-        out[n, 2] = rho * pi[last]
-        out[n, 3] = rho * pi[0]
+        out[n, 2] = rho * pil
+        out[n, 3] = rho * pi0
         out[n, 4] = beta
         out[n, 5] = amp
-        if not (np.isfinite(d1) and np.isfinite(x[4]) and np.isfinite(pi[0]) and np.isfinite(v)):
-            return STATUS_NONFINITE, n, v
+        if not (np.isfinite(d1) and np.isfinite(x[4]) and np.isfinite(pi0) and np.isfinite(v)):
+            return STATUS_NONFINITE, n, v, beta_i
         if abs(d1) > opening_limit or abs(d2) > opening_limit + h0:
-            return STATUS_OPENING, n, v
-        if abs(rho * pi[0]) > pressure_limit:
-            return STATUS_PRESSURE, n, v
-    return STATUS_OK, n_steps, v
+            return STATUS_OPENING, n, v, beta_i
+        if abs(rho * pi0) > pressure_limit:
+            return STATUS_PRESSURE, n, v, beta_i
+    return STATUS_OK, n_steps, v, beta_i
 
 
 def _flush_stale_cache() -> None:
@@ -144,8 +149,8 @@ def _flush_stale_cache() -> None:
     ).hexdigest()[:16]
     from . import flow, folds, tract
 
-    kernels = (run_loop, folds.rk4_step, folds.fold_rhs, flow.flow_velocity, flow.glottal_load, flow.f1_shape,
-               tract.cn_step)
+    kernels = (run_loop, folds.rk4_step, folds.fold_rhs, flow.flow_velocity, flow.flow_velocity_open,
+               flow.glottal_load, flow.open_load, flow.f1_shape, tract.cn_step, tract.modal_step)
     try:
         stamp = Path(run_loop._cache.cache_path) / "run_loop.sources"
         if not stamp.is_file() or stamp.read_text() != digest:

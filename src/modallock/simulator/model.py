@@ -18,7 +18,8 @@ import numpy as np
 from . import loop
 from .controls import DampingController
 from .folds import FoldParameters
-from .tract import AreaFunction, TractFEM, assemble, crank_nicolson, read_area_function, resonances
+from .tract import (AreaFunction, TractFEM, assemble, crank_nicolson, modal_crank_nicolson, read_area_function,
+                    resonances)
 
 AREA_DIR = Path(str(resources.files("modallock"))) / "data" / "area_functions"
 
@@ -135,7 +136,9 @@ class VowelModel:
         self.inlet_gain = (self.folds.width_m * self.folds.h1_m / self.fem.area_glottis_m2
                            if sim_cfg["tract"]["inlet_volume_flow_matched"] else 1.0)
         self.cn = crank_nicolson(self.fem, self.theta, self.dt, self.inlet_gain)
+        self.modal = modal_crank_nicolson(self.cn, self.fem.n_nodes)  # the same map, diagonalised
         self.controller = DampingController.from_config(sim_cfg["damping_controller"])
+        self.mass_inverse = np.linalg.inv(self.folds.mass)  # once here: no LAPACK call per run
         st = sim_cfg["stability"]
         self.opening_limit = st["opening_limit_mm"] * 1e-3
         self.pressure_limit = float(st["pressure_limit_pa"])
@@ -167,7 +170,8 @@ class VowelModel:
         controller : DampingController, optional
             Overrides the configured β controller.
         state : dict, optional
-            ``final_state`` of a previous run to continue from.
+            ``final_state`` of a previous run to continue from (keys ``x``, ``v``, ``psi``,
+            ``pi``, ``beta_i``; ``y``, the tract's modal coordinates, when present).
 
         Raises
         ------
@@ -181,20 +185,20 @@ class VowelModel:
         fp = self.folds
         if state:
             x, v = state["x"].copy(), float(state["v"])
-            psi, pi = state["psi"].copy(), state["pi"].copy()
+            y = (state["y"].copy() if "y" in state else self.modal.to_modal(state["psi"], state["pi"]))
+            pi0 = float(state["pi"][0])
             ctrl[1] = state["beta_i"]
         else:
             x, v = self.initial_state(), 0.0
-            psi, pi = np.zeros(self.fem.n_nodes), np.zeros(self.fem.n_nodes)
+            y, pi0 = np.zeros(2 * self.modal.n_modes), 0.0
+        y = np.ascontiguousarray(y)
         n = len(p_steps) - 1
         out = np.zeros((n, len(loop.OUT_COLUMNS)))
-        cn = self.cn
-        status, step, v = loop.run_loop(
-            x, v, psi, pi, p_steps, bool(feedback), self.dt, self.rho, np.linalg.inv(fp.mass), fp.stiffness,
+        status, step, v, beta_i = loop.run_loop(
+            x, v, y, pi0, p_steps, bool(feedback), self.dt, self.rho, self.mass_inverse, fp.stiffness,
             fp.g_m, fp.h0_m, self.c_iner * fp.width_m * fp.h1_m, self.c_g, self.p_sub,
             0.5 * self.rho * fp.width_m * fp.length_m * fp.h1_m**2, fp.moment_area_m2, fp.k_hertz,
-            cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub, cn.s_cprime, cn.s_inv, cn.s_low, cn.c2, cn.source_gain,
-            ctrl, self.opening_limit, self.pressure_limit, out,
+            self.modal.table, ctrl, self.opening_limit, self.pressure_limit, out,
         )
         if status != loop.STATUS_OK:
             cause = {loop.STATUS_NONFINITE: "a non-finite state",
@@ -209,8 +213,8 @@ class VowelModel:
                 "lower simulator.flow.subglottal_pressure_pa, raise simulator.damping_controller.beta_min_kg_s "
                 "or shorten simulator.dt_s"
             )
-        # the integral part of β at the end is not returned by the loop; keep the last β
-        final = {"x": x, "v": v, "psi": psi, "pi": pi, "beta_i": float(out[-1, 4])}
+        psi, pi = self.modal.from_modal(y)
+        final = {"x": x, "v": v, "y": y, "psi": psi, "pi": pi, "beta_i": float(beta_i)}
         time = self.dt * np.arange(1, n + 1)
         return SimulationResult(
             time_s=time, p=p_steps[1:], opening_m=out[:, 0], flow_velocity_m_s=out[:, 1],

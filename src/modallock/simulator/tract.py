@@ -22,6 +22,15 @@ factorisation, see :class:`CrankNicolson`) and each step costs two tridiagonal
 products and one elimination from both ends towards the middle and back.
 With ``C = 0`` and no source the scheme conserves ``½ ΠᵀMΠ + ½ c² ΨᵀKΨ`` exactly.
 
+The compiled loop runs the *same* Crank–Nicolson map in its eigenbasis
+(:class:`ModalCrankNicolson`): one step is the linear map ``z ← A z + b u`` of the state
+``z = (Ψ, Π)`` with the scalar input ``u = v_o(t_n) + v_o(t_{n+1})`` (only the inlet load
+changes from step to step), so with ``A = V Λ V⁻¹`` each step is ``y ← Λ y + V⁻¹ b u``
+on the 2(N + 1) modal coordinates (independent: no elimination chain), and
+``Π(0)``, ``Π(ℓ)`` are two fixed linear combinations of ``y``. This is not a truncation
+(every mode is kept); it differs from the tridiagonal solve by round-off only (the
+eigenbasis of the Ψ-scaled state has a condition number of a few tens).
+
 ``θ → 0`` is a pressure-release (``p = 0``) lip end, ``θ → ∞`` a closed end, ``θ = 1`` a
 matched (fully absorbing) termination.
 """
@@ -218,7 +227,7 @@ class CrankNicolson:
     inverse pivots (row m: of the middle pivot); ``s_low`` the eliminated coupling to
     the previous row of each chain times the pivot inverse (so that each link of the
     chain is one multiply-add). ``b_*`` are the diagonals of
-    ``B = M − dt/2 C − dt²/4 c² K``.
+    ``B = M − dt/2 C − dt²/4 c² K``; ``s_diag`` is the diagonal of S.
     """
 
     b_diag: np.ndarray
@@ -229,6 +238,7 @@ class CrankNicolson:
     s_cprime: np.ndarray
     s_inv: np.ndarray
     s_low: np.ndarray
+    s_diag: np.ndarray
     dt: float
     c2: float
     source_gain: float  # c² A(0) (m⁴/s²) times dt/2
@@ -269,7 +279,7 @@ def crank_nicolson(fem: TractFEM, theta: float, dt: float, inlet_gain: float = 1
     low[m + 1: n - 1] = s_off[m + 1: n - 1] * inv[m + 1: n - 1]
     return CrankNicolson(
         b_diag=b_diag, b_off=b_off, k_diag=fem.k_diag.copy(), k_off=fem.k_off.copy(),
-        s_sub=s_off.copy(), s_cprime=cprime, s_inv=inv, s_low=low, dt=dt, c2=c2,
+        s_sub=s_off.copy(), s_cprime=cprime, s_inv=inv, s_low=low, s_diag=s_diag, dt=dt, c2=c2,
         source_gain=0.5 * dt * c2 * fem.area_glottis_m2 * inlet_gain,
     )
 
@@ -344,6 +354,162 @@ def cn_step(psi, pi, v_old, v_new, b_diag, b_off, k_diag, k_off, s_sub, s_cprime
     for i in range(n):
         psi[i] += h * (pi[i] + work[i])
         pi[i] = work[i]
+
+
+#: fastmath flags that are safe here: reassociation (vectorised sums), contraction (FMA),
+#: reciprocal and signed-zero freedom. Not ``nnan``/``ninf``: the loop checks for
+#: non-finite states, and those flags would let the compiler assume them away.
+SAFE_FASTMATH = {"reassoc", "contract", "arcp", "nsz"}
+
+#: Largest condition number of the eigenvector matrix accepted by
+#: :func:`modal_crank_nicolson` (the lossy tracts here have about 35; the closed
+#: lossless tract, a Jordan block, about 8e7).
+MAX_EIGVEC_CONDITION = 1e6
+
+#: Rows of :attr:`ModalCrankNicolson.table`.
+MODAL_ROWS = ("lam_re", "lam_im", "b_re", "b_im", "w0_re", "w0_im", "wl_re", "wl_im")
+
+
+def transition_matrix(cn: CrankNicolson) -> tuple[np.ndarray, np.ndarray]:
+    """The Crank–Nicolson step as ``z ← A z + b u``, ``z = (Ψ, Π)``, ``u = v_old + v_new``.
+
+    Dense ``A`` (2n x 2n) and ``b`` (2n,) built from the factorised matrices of ``cn``
+    (the same arithmetic as :func:`cn_step`, written as matrices).
+    """
+    n = len(cn.b_diag)
+
+    def tri(d, o):
+        return np.diag(d) + np.diag(o, 1) + np.diag(o, -1)
+
+    b_mat = tri(cn.b_diag, cn.b_off)
+    k_mat = tri(cn.k_diag, cn.k_off)
+    s = tri(cn.s_diag, cn.s_sub)
+    g = cn.dt * cn.c2
+    s_inv_b = np.linalg.solve(s, b_mat)
+    s_inv_k = np.linalg.solve(s, g * k_mat)
+    r = np.linalg.solve(s, np.eye(n)[0]) * cn.source_gain
+    h = 0.5 * cn.dt
+    a = np.zeros((2 * n, 2 * n))
+    a[n:, :n] = -s_inv_k
+    a[n:, n:] = s_inv_b
+    a[:n, :n] = np.eye(n) - h * s_inv_k
+    a[:n, n:] = h * (np.eye(n) + s_inv_b)
+    return a, np.concatenate([h * r, r])
+
+
+@dataclass(frozen=True)
+class ModalCrankNicolson:
+    """The Crank–Nicolson map of the tract in its eigenbasis (see the module docstring).
+
+    The state is ``z = (Ψ/dt, Π)`` (Ψ scaled by 1/dt, which makes the eigenbasis well
+    conditioned). Real eigenvalues keep one real coordinate; each complex-conjugate pair
+    keeps the coordinate of its eigenvalue with positive imaginary part, and its share of
+    ``z`` is twice the real part. :attr:`table` holds, per kept mode, the eigenvalue, the
+    input vector ``V⁻¹ b`` and the output weights of ``Π(0)`` and ``Π(ℓ)`` (rows
+    :data:`MODAL_ROWS`; the weights include the factor 2 of a pair, and the rigid mode
+    ``Ψ = const``, ``λ = 1``, whose Π part vanishes, gets weight exactly 0).
+
+    Attributes
+    ----------
+    table : ndarray (8, n_modes)
+        Rows ``lam_re, lam_im, b_re, b_im, w0_re, w0_im, wl_re, wl_im``.
+    vectors : ndarray (2n, n_modes), complex
+        The kept eigenvectors (columns) in the scaled state.
+    inverse : ndarray (n_modes, 2n), complex
+        The matching rows of ``V⁻¹``.
+    factor : ndarray (n_modes,)
+        1 for a real mode, 2 for a pair.
+    dt : float
+        Time step (s).
+    """
+
+    table: np.ndarray
+    vectors: np.ndarray
+    inverse: np.ndarray
+    factor: np.ndarray
+    dt: float
+
+    @property
+    def n_nodes(self) -> int:
+        return self.vectors.shape[0] // 2
+
+    @property
+    def n_modes(self) -> int:
+        return self.table.shape[1]
+
+    def to_modal(self, psi: np.ndarray, pi: np.ndarray) -> np.ndarray:
+        """Modal coordinates of the state (Ψ, Π): ``2 n_modes`` reals, (re, im) of each mode in turn."""
+        z = np.concatenate([np.asarray(psi, float) / self.dt, np.asarray(pi, float)])
+        y = np.einsum("ij,j->i", self.inverse, z)  # einsum, not BLAS: see from_modal
+        return np.ascontiguousarray(np.column_stack([y.real, y.imag]).ravel())
+
+    def from_modal(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The state ``(Ψ, Π)`` of modal coordinates ``y`` (see :meth:`to_modal`)."""
+        # einsum's own loop rather than a BLAS call: after one, the BLAS worker threads spin
+        # for a while and take CPU from the compiled loop that runs next (measured: +60 %)
+        z = np.einsum("ij,j->i", self.vectors, (y[0::2] + 1j * y[1::2]) * self.factor).real
+        n = self.n_nodes
+        return z[:n] * self.dt, z[n:]
+
+
+def modal_crank_nicolson(cn: CrankNicolson, n_nodes: int) -> ModalCrankNicolson:
+    """Diagonalise the Crank–Nicolson map of ``cn`` (see :class:`ModalCrankNicolson`).
+
+    Raises
+    ------
+    ValueError
+        If the map is not diagonalisable to working accuracy (e.g. the closed, lossless
+        tract, θ = ∞, whose rigid modes form a Jordan block): use :func:`cn_step` there.
+    """
+    a, b = transition_matrix(cn)
+    n = n_nodes
+    scale = np.concatenate([np.full(n, 1.0 / cn.dt), np.ones(n)])
+    a_s = scale[:, None] * a / scale[None, :]
+    lam, vec = np.linalg.eig(a_s)
+    cond = np.linalg.cond(vec)
+    if not np.isfinite(cond) or cond > MAX_EIGVEC_CONDITION:
+        raise ValueError(f"Crank–Nicolson map is not diagonalisable to working accuracy (cond(V) = {cond:.3g})")
+    inv = np.linalg.inv(vec)
+    keep = lam.imag >= 0.0
+    lam, vec, inv = lam[keep], vec[:, keep], inv[keep]
+    factor = np.where(lam.imag > 0.0, 2.0, 1.0)
+    beta = inv @ (scale * b)
+    w0 = vec[n] * factor
+    wl = vec[2 * n - 1] * factor
+    rigid = np.abs(lam - 1.0) < 1e-9
+    w0[rigid] = 0.0
+    wl[rigid] = 0.0
+    # Re(w y) = w_re y_re − w_im y_im
+    table = np.vstack([lam.real, lam.imag, beta.real, beta.imag, w0.real, w0.imag, wl.real, wl.imag])
+    return ModalCrankNicolson(np.ascontiguousarray(table), vec, inv, factor, cn.dt)
+
+
+@njit(cache=True, fastmath=SAFE_FASTMATH)
+def modal_step(y, u, table):
+    """One Crank–Nicolson step in modal coordinates, in place; returns ``(Π(0), Π(ℓ))``.
+
+    Parameters
+    ----------
+    y : ndarray (2 n_modes,)
+        Real and imaginary parts of the modal coordinates, interleaved (this layout
+        ran 20 % faster than two separate rows).
+    u : float
+        ``v_o(t_n) + v_o(t_{n+1})`` (m/s).
+    table : ndarray (8, n_modes)
+        :attr:`ModalCrankNicolson.table`.
+    """
+    pi0 = 0.0
+    pil = 0.0
+    for k in range(table.shape[1]):
+        a = y[2 * k]
+        b = y[2 * k + 1]
+        yr = table[0, k] * a - table[1, k] * b + table[2, k] * u
+        yi = table[0, k] * b + table[1, k] * a + table[3, k] * u
+        y[2 * k] = yr
+        y[2 * k + 1] = yi
+        pi0 += table[4, k] * yr - table[5, k] * yi
+        pil += table[6, k] * yr - table[7, k] * yi
+    return pi0, pil
 
 
 def energy(fem: TractFEM, psi: np.ndarray, pi: np.ndarray) -> float:
