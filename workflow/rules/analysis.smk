@@ -64,7 +64,8 @@ rule glide_figure:
         glides="results/glides/{subject}.csv",
         code=package_sources("analysis", "dr"),
     output:
-        "results/figures/glides/{subject}.png",
+        report("results/figures/glides/{subject}.png", category="2. Subjects", subcategory="{subject}",
+               caption="../report/subject_glides.rst"),
     wildcard_constraints:
         subject=ANALYSIS_SUBJECT_RE,
     params:
@@ -83,8 +84,10 @@ rule analysis_aggregate:
         code=package_sources("analysis"),
     output:
         glides="results/glides/all.csv",
-        subjects="results/subjects.csv",
-        summary="results/glides/summary.csv",
+        subjects=report("results/subjects.csv", category="2. Subjects", subcategory="all subjects",
+                        caption="../report/subjects.rst"),
+        summary=report("results/glides/summary.csv", category="2. Subjects", subcategory="all subjects",
+                       caption="../report/glide_summary.rst"),
     log:
         "logs/analysis/aggregate.log",
     script:

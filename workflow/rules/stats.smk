@@ -9,11 +9,8 @@ STATS_OUTPUTS = [
 MONTECARLO_OUTPUTS = ["results/montecarlo/dr_jump.csv", "results/montecarlo/dr_sweep.csv",
                       "results/montecarlo/dr_sweep.png"]
 
-# The Monte Carlo needs no data; the tables need all.csv, so `all` asks for them only
-# once the analysis stage (which makes all.csv) exists or the file is there.
-ALL_TARGETS.extend(MONTECARLO_OUTPUTS)
-if "analysis" in STAGES or Path(GLIDES_CSV).exists():
-    ALL_TARGETS.extend(STATS_OUTPUTS)
+ALL_TARGETS.extend(MONTECARLO_OUTPUTS + STATS_OUTPUTS)
+STATS_REPORT = "3. Statistics"
 
 
 rule stats_table1:
@@ -36,7 +33,7 @@ rule stats_ttests:
         glides=GLIDES_CSV,
         code=package_sources("stats"),
     output:
-        "results/stats/ttests.csv",
+        report("results/stats/ttests.csv", category=STATS_REPORT, caption="../report/ttests.rst"),
     params:
         stats=config["stats"],
     log:
@@ -51,7 +48,8 @@ rule stats_lme:
         code=package_sources("stats"),
     output:
         lme="results/stats/lme.csv",
-        selection="results/stats/model_selection.csv",
+        selection=report("results/stats/model_selection.csv", category=STATS_REPORT,
+                         caption="../report/model_selection.rst"),
         fit="results/stats/lme_fit.csv",
     params:
         stats=config["stats"],
@@ -80,7 +78,7 @@ rule montecarlo_sweep:
         code=package_sources("stats.montecarlo", "stats.stage"),
     output:
         csv="results/montecarlo/dr_sweep.csv",
-        png="results/montecarlo/dr_sweep.png",
+        png=report("results/montecarlo/dr_sweep.png", category="4. Monte Carlo", caption="../report/dr_sweep.rst"),
     params:
         montecarlo=config["montecarlo"],
     log:

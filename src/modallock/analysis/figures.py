@@ -26,6 +26,7 @@ def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_c
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FixedLocator, MultipleLocator
 
     fcfg = analysis_cfg["figures"]
     f_low = float(stimuli_cfg["glide"]["f_low_hz"])
@@ -55,6 +56,9 @@ def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_c
         ax.set_title(f"#{row.trial} {row.speed} {row.direction} [{IPA[row.vowel]}] DR={dr}{excluded}",
                      fontsize=6.5, color="C3" if row.excluded else "black")
         ax.set_ylim(y_lo, y_hi)
+        # fixed ticks: with ~100 panels, automatic tick placement dominates the run time
+        ax.yaxis.set_major_locator(FixedLocator([f_low, 0.5 * (f_low + f_high), f_high]))
+        ax.xaxis.set_major_locator(MultipleLocator(1.0))
         ax.tick_params(labelsize=6)
     for ax in list(axes.flat)[len(glides):]:
         ax.axis("off")
@@ -62,7 +66,9 @@ def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_c
     fig.suptitle(f"{subject}: f0 (Hz) against time from glide onset (s); "
                  f"{'qualified' if qualified else 'disqualified'}; bars: [t_A, t_B] (orange), [t_a, t_b] (red)",
                  fontsize=9)
-    fig.tight_layout(rect=(0, 0, 1, 0.98))
+    # fixed margins instead of tight_layout, which measures every tick label of every panel
+    fig.subplots_adjust(left=0.03, right=0.995, bottom=0.02, top=1 - 0.35 / fig.get_figheight(),
+                        wspace=0.12, hspace=0.6)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=int(fcfg["dpi"]))
     plt.close(fig)

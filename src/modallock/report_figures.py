@@ -1,0 +1,140 @@
+"""Figures of the report that combine stages: DR per subject and condition, predicted vs observed DR.
+
+Each function reads files the workflow made and writes one PNG; the paper's numbers come
+from :mod:`modallock.paper`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .design import CONDITIONS, IPA
+from .paper import paper_values
+
+NOMINAL_DR = 1.0 / 3.0  # the DR of a logarithmically linear full glide (paper, "Quantification ...")
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def condition_label(speed: str, direction: str, vowel: str) -> str:
+    """``fast rise [i]``-style label."""
+    return f"{speed} {direction} [{IPA[vowel]}]"
+
+
+def plot_dr_by_condition(glides_csv: str | Path, out_png: str | Path, ncols: int = 4) -> pd.DataFrame:
+    """Box plots of DR per condition, one panel per subject (included glides only).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``subject, condition, n, median_dr`` as plotted.
+    """
+    plt = _pyplot()
+    glides = pd.read_csv(glides_csv)
+    used = glides[glides["included"].astype(str).str.lower() == "true"]
+    subjects = sorted(used["subject"].unique())
+    if not subjects:
+        raise ValueError(f"{glides_csv}: no included glides to plot")
+    nrows = int(np.ceil(len(subjects) / ncols))
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 2.9 * nrows), sharey=True, squeeze=False)
+    labels = [condition_label(c.speed, c.direction, c.vowel) for c in CONDITIONS]
+    rows = []
+    for ax, subject in zip(axes.flat, subjects):
+        mine = used[used["subject"] == subject]
+        data = []
+        for c, label in zip(CONDITIONS, labels):
+            dr = mine[(mine.vowel == c.vowel) & (mine.direction == c.direction) & (mine.speed == c.speed)]["dr"].dropna()
+            data.append(dr.to_numpy())
+            rows.append((subject, label, len(dr), float(dr.median()) if len(dr) else np.nan))
+        ax.boxplot(data, widths=0.6, showfliers=True, flierprops={"markersize": 2})
+        for k, d in enumerate(data, start=1):
+            ax.plot(np.full(len(d), k) + np.linspace(-0.15, 0.15, len(d)), d, ".", ms=2,
+                    color="tab:red" if CONDITIONS[k - 1].vowel == "i" else "tab:blue", alpha=0.6)
+        ax.axhline(NOMINAL_DR, color="0.5", lw=0.7, ls="--")
+        ax.set_title(subject, fontsize=9)
+        ax.set_xticks(range(1, len(labels) + 1), labels, rotation=70, fontsize=6)
+    for ax in list(axes.flat)[len(subjects):]:
+        ax.axis("off")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("DR")
+    fig.suptitle("Duration Ratio per condition and subject (dashed: nominal 1/3; red [i], blue [ɑ])", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    plt.close(fig)
+    return pd.DataFrame(rows, columns=["subject", "condition", "n", "median_dr"])
+
+
+def plot_predicted_vs_observed(predicted_csv: str | Path, table1_csv: str | Path, out_png: str | Path) -> pd.DataFrame:
+    """DR per condition: the simulator's prediction, the project's observed mean ± SD, the paper's.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``speed, direction, vowel, predicted_dr, observed_mean, observed_sd, paper_mean``.
+    """
+    plt = _pyplot()
+    predicted = pd.read_csv(predicted_csv)
+    observed = pd.read_csv(table1_csv)
+    paper = paper_values("table1")
+    keys = ["speed", "direction", "vowel"]
+    table = (
+        pd.DataFrame([c._asdict() for c in CONDITIONS])[keys]
+        .merge(predicted[keys + ["dr"]].rename(columns={"dr": "predicted_dr"}), on=keys, how="left")
+        .merge(observed[keys + ["mean", "sd"]].rename(columns={"mean": "observed_mean", "sd": "observed_sd"}), on=keys, how="left")
+        .merge(paper[keys + ["mean_dr"]].rename(columns={"mean_dr": "paper_mean"}), on=keys, how="left")
+    )
+    x = np.arange(len(table))
+    fig, ax = plt.subplots(figsize=(8, 3.8))
+    ax.errorbar(x - 0.15, table["observed_mean"], yerr=table["observed_sd"], fmt="o", capsize=3, label="observed (this run), mean ± SD")
+    ax.plot(x, table["paper_mean"], "s", color="k", label="paper, Table 1 mean")
+    ax.plot(x + 0.15, table["predicted_dr"], "D", color="tab:red", label="simulator prediction")
+    ax.axhline(NOMINAL_DR, color="0.5", lw=0.7, ls="--")
+    ax.set_xticks(x, [condition_label(*r) for r in table[keys].itertuples(index=False)], rotation=30, fontsize=8)
+    ax.set_ylabel("DR")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    plt.close(fig)
+    return table
+
+
+def plot_locking_sketch(rise_csv: str | Path, fall_csv: str | Path, jumps_csv: str | Path, out_png: str | Path) -> None:
+    """The paper's Fig. "sweeps1"b drawn from the simulated data.
+
+    The rising glide followed by the falling glide (with feedback): f0 of the output
+    (thick) and the latent frequency f̃0 (thin), with F1; the jump and lock of each
+    glide from ``jumps.csv`` are marked.
+    """
+    plt = _pyplot()
+    rise, fall = pd.read_csv(rise_csv), pd.read_csv(fall_csv)
+    jumps = pd.read_csv(jumps_csv).set_index("glide")
+    offset = rise["time_s"].max()
+    fig, ax = plt.subplots(figsize=(7.5, 3.8))
+    for k, (part, shift) in enumerate(((rise, 0.0), (fall, offset))):
+        t = part["time_s"] + shift
+        ax.plot(t, part["f_tilde_hz"], color="0.3", lw=0.8, label=r"$\tilde f_0$" if k == 0 else None)
+        ax.plot(t, part["f0_hz"], color="tab:red", lw=2.2, label="$f_0$ (simulated output)" if k == 0 else None)
+        glide = part["glide"].iloc[0]
+        if glide in jumps.index and np.isfinite(jumps.loc[glide, "phi_hz"]):
+            ax.text(shift + 0.05, 0.93, f"{glide}: φ = {jumps.loc[glide, 'phi_hz']:.0f} Hz, "
+                    f"locked {jumps.loc[glide, 'lock_duration_s']:.2f} s",
+                    transform=ax.get_xaxis_transform(), fontsize=7)
+    f1 = float(jumps.loc[rise["glide"].iloc[0], "f1_hz"])
+    ax.axhline(f1, color="tab:blue", ls="--", lw=0.8, label=f"$F_1$ = {f1:.0f} Hz")
+    ax.axvline(offset, color="0.7", lw=0.5)
+    ax.set_xlabel("time (s): rising glide, then falling glide")
+    ax.set_ylabel("frequency (Hz)")
+    ax.legend(fontsize=7, loc="lower center")
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    plt.close(fig)
