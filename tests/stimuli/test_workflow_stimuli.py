@@ -45,12 +45,12 @@ def test_stimuli_stage_makes_its_files_then_nothing_then_only_what_changed(tiny)
     assert planned.get("stimuli") == 1 and planned.get("session_playback") == 2
     assert "trial_list" not in planned
 
-    # a new subject makes only that subject's list and session
+    # a new subject makes only that subject's list and session (and updates the trial-list summary)
     wf.update_config({"stimuli": {"glide": {"ramp_s": 0.01}}})
     wf.write_subjects([{"subject_id": "T01", "n_blocks": 1}, {"subject_id": "T02", "n_blocks": 2, "seed": 5},
                        {"subject_id": "T03", "n_blocks": 1}])
     planned = wf.planned_jobs("stage_stimuli")
-    assert planned == {"trial_list": 1, "session_playback": 1, "stage_stimuli": 1}
+    assert planned == {"trial_list": 1, "session_playback": 1, "stimuli_figures": 1, "stage_stimuli": 1}
 
 
 def test_bad_subjects_sheet_stops_the_workflow_naming_file_and_row(workflow_copy):

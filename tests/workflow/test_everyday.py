@@ -1,7 +1,8 @@
 """Everyday use: code changes rerun their rules, the cluster profile plans the same jobs, provenance."""
 
-import json
 import pytest
+
+from ..conftest import PROJECT
 
 pytestmark = pytest.mark.workflow
 
@@ -35,15 +36,15 @@ def test_slurm_profile_parses_and_plans_the_same_jobs(stage1):
     assert local and slurm == local
 
 
-def test_provenance_records_versions_and_config_hash(stage1):
-    wf = stage1
-    wf.run("results/provenance.json")
-    record = json.loads((wf.root / "results/provenance.json").read_text())
-    versions = record["versions"]
+def test_provenance_records_versions_config_hash_and_git_state(config):
+    from modallock.provenance import collect, config_hash
+
+    record = collect(config, directory=PROJECT)
     for name in ("python", "praat", "numpy", "scipy", "pandas", "statsmodels", "numba", "snakemake"):
-        assert versions[name], name
-    assert len(record["config_sha256"]) == 64
+        assert record["versions"][name], name
+    assert record["config_sha256"] == config_hash(config) and len(record["config_sha256"]) == 64
+    changed = {**config, "session": {**config["session"], "inter_trial_pause_s": 2.0}}
+    assert config_hash(changed) != config_hash(config)
     assert set(record["git"]) == {"commit", "dirty"}
-    # a config change gives a new hash and reruns provenance
-    wf.update_config({"session": {"inter_trial_pause_s": 2.0}})
-    assert "provenance" in wf.planned_jobs("results/provenance.json")
+    if record["git"]["commit"] is not None:  # a git checkout (CI's clone is one)
+        assert len(record["git"]["commit"]) == 40 and isinstance(record["git"]["dirty"], bool)

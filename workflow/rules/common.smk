@@ -1,10 +1,16 @@
 # Shared by every stage: the subjects sheet, subject discovery, the targets of `all`,
 # and the package sources each rule depends on (so a change to the package code that
 # a rule calls reruns that rule; Snakemake alone only watches the script file).
+import os
 from pathlib import Path
 
 import modallock
 from modallock.sheets import read_subjects
+
+# Jobs run in parallel, one per core: each job's numpy/scipy should use one thread (idle
+# BLAS worker threads otherwise spin and take CPU from the job beside them).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
 # Stages after stimuli, included in this order when their rule file exists.
 STAGES = [

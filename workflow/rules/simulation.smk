@@ -34,7 +34,8 @@ rule simulate_glide:
         wav=f"{SIM_DIR}/glides/{{glide}}.wav",
         trajectory=f"{SIM_DIR}/glides/{{glide}}.csv",
         signals=f"{SIM_DIR}/glides/{{glide}}_signals.npz",
-        png=f"{SIM_DIR}/glides/{{glide}}.png",
+        png=report(f"{SIM_DIR}/glides/{{glide}}.png", category="5. Simulation", subcategory="glides",
+                   labels={"glide": "{glide}"}, caption="../report/simulated_glide.rst"),
     wildcard_constraints:
         glide="|".join(SIM_GLIDES),
     params:
@@ -68,7 +69,7 @@ rule simulation_jumps:
         trajectories=expand(f"{SIM_DIR}/glides/{{glide}}.csv", glide=SIM_GLIDES),
         code=SIM_CODE,
     output:
-        table=f"{SIM_DIR}/jumps.csv",
+        table=report(f"{SIM_DIR}/jumps.csv", category="5. Simulation", caption="../report/jumps.rst"),
     params:
         sim=SIM,
     log:

@@ -25,6 +25,6 @@ set-resources:
   analyse_subject:
     runtime: 20
     mem_mb: 4000
-  montecarlo:
+  montecarlo_dr:
     runtime: 15
     mem_mb: 8000

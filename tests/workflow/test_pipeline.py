@@ -1,0 +1,92 @@
+"""The whole workflow from stimulus to statistics and the report, on a tiny configuration.
+
+One real run of `snakemake` (all stages) in a temporary copy, then the three everyday
+journeys: the HTML report, a no-op rerun, and adding one subject's recording.
+"""
+
+import hashlib
+import json
+import shutil
+
+import pandas as pd
+import pytest
+import yaml
+
+pytestmark = pytest.mark.workflow
+
+TINY_GLIDES = {
+    "short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 0.4, "feedback": True},
+    "short_fall": {"vowel": "oe", "f_start_hz": 700.0, "f_end_hz": 500.0, "duration_s": 0.4, "feedback": True},
+}
+
+
+def tiny_pipeline(wf):
+    wf.write_subjects(
+        [
+            {"subject_id": "P01", "n_blocks": 1, "notes": "real subject: playback only"},
+            {"subject_id": "v1", "n_blocks": 1, "synthetic": "pass"},
+            {"subject_id": "v2", "n_blocks": 1, "synthetic": "pass"},
+            {"subject_id": "v3", "n_blocks": 1, "synthetic": "narrow"},
+        ]
+    )
+    wf.update_config(
+        {
+            "stimuli": {"sample_rate_hz": 16000},
+            "simulator": {"calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2}, "settle_s": 0.2,
+                          "predicted_vowels": ["a", "i"]},
+            "montecarlo": {"n_tokens": 20000},
+            "report": {"locking_sketch": {"rise": "short_rise", "fall": "short_fall"}},
+        }
+    )
+    cfg = wf.read_config()
+    cfg["simulator"]["glides"] = TINY_GLIDES  # replace, not merge
+    if "sweep" in cfg["montecarlo"]:
+        cfg["montecarlo"]["sweep"]["n_tokens"] = 2000
+    wf.config_path.write_text(yaml.safe_dump(cfg, sort_keys=False, allow_unicode=True))
+
+
+def tree_digest(folder):
+    return {p.relative_to(folder): hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_whole_pipeline_report_noop_and_new_subject(workflow_copy):
+    wf = workflow_copy
+    tiny_pipeline(wf)
+    wf.run()
+    root = wf.root
+    glides = pd.read_csv(root / "results/glides/all.csv")
+    assert sorted(glides.subject.unique()) == ["v1", "v2", "v3"] and len(glides) == 72
+    subjects = pd.read_csv(root / "results/subjects.csv").set_index("subject")
+    assert subjects.loc["v3", "qualified"] == False and subjects.loc[["v1", "v2"], "qualified"].all()  # noqa: E712
+    table1 = pd.read_csv(root / "results/stats/table1.csv")
+    assert table1["n"].iloc[:8].sum() == glides["included"].sum()
+    lme = pd.read_csv(root / "results/stats/lme.csv")
+    assert list(lme.term) == ["intercept", "vowel", "direction", "speed"]
+    # nlme's denominator df: included glides - subjects - 3 within-subject terms
+    assert (lme.df == glides["included"].sum() - 2 - 3).all()
+    comparison = pd.read_csv(root / "results/report/table1_vs_paper.csv")
+    assert comparison["paper_n"].iloc[0] == 106 and comparison["project_n"].iloc[:8].sum() == glides["included"].sum()
+    assert (root / "results/figures/report/locking_sketch.png").stat().st_size > 10_000
+    provenance = json.loads((root / "results/provenance.json").read_text())
+    assert provenance["versions"]["praat"] and provenance["versions"]["numba"] and len(provenance["config_sha256"]) == 64
+
+    # the report: one self-contained HTML file with every stage's category
+    wf.run("--report", "results/report.html")
+    html = (root / "results/report.html").read_text(errors="replace")
+    for category in ("1. Stimuli", "2. Subjects", "3. Statistics", "4. Monte Carlo", "5. Simulation"):
+        assert category in html, category
+
+    # a completed run leaves nothing to do
+    assert wf.planned_jobs() == {}
+
+    # a new subject: her recording dropped into recordings/ is analysed alone, the aggregates follow
+    shutil.copytree(root / "results/synthetic/recordings/v1", root / "recordings/new1",
+                    ignore=shutil.ignore_patterns("truth*", "subject.json"))
+    before = tree_digest(root / "recordings")
+    planned = wf.planned_jobs()
+    assert planned.get("analyse_subject") == 1
+    assert not {"synthesize_subject", "simulate_glide", "simulate_predicted", "trial_list", "stimuli"} & set(planned)
+    assert {"analysis_aggregate", "stats_table1", "stats_lme", "paper_comparison"} <= set(planned)
+    wf.run()
+    assert "new1" in set(pd.read_csv(root / "results/glides/all.csv").subject)
+    assert tree_digest(root / "recordings") == before  # nothing under recordings/ is written
