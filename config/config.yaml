@@ -290,7 +290,9 @@ analysis:
     pitch:
       pitch_floor_hz: 75.0
       pitch_ceiling_hz: 1000.0
-      time_step_s: 0.01
+      # 20 ms frames are plenty for the three pattern measures (100-175 frames per
+      # glide) and halve the cost of this second track.
+      time_step_s: 0.02
     # static or undulating (tested first): correlation of log f0 with log f_ref below
     # this (ordinary glides correlate > 0.95, a pitch held or wobbling near 0).
     min_reference_correlation: 0.45

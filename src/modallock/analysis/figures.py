@@ -35,15 +35,17 @@ def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_c
     n = max(1, len(glides))
     cols = min(int(fcfg["columns"]), n)
     rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(2.4 * cols, 1.9 * rows), squeeze=False, sharey=True)
+    # not sharey: with ~100 panels every set_ylim would walk all shared siblings (quadratic)
+    fig, axes = plt.subplots(rows, cols, figsize=(2.4 * cols, 1.9 * rows), squeeze=False)
+    for ax in axes[:, 1:].flat:  # the same y range everywhere: labels on the left column only
+        ax.tick_params(left=False, labelleft=False)
     by_trial = {t: g for t, g in f0.groupby("trial", sort=False)}
     y_lo, y_hi = 0.85 * f_low, 1.1 * f_high
     for ax, row in zip(axes.flat, glides.itertuples(index=False)):
         spec = GlideSpec.from_config(stimuli_cfg, row.direction, row.speed)
         tt = np.linspace(0, spec.total_s, 200)
         ax.plot(tt, spec.f0_hz(tt), color="0.6", lw=1)
-        for f in crit:
-            ax.axhline(f, color="0.4", lw=0.6, ls="--")
+        ax.hlines(crit, 0.0, spec.total_s, color="0.4", lw=0.6, ls="--")
         g = by_trial.get(row.trial)
         if g is not None:
             ax.plot(g["time_s"], g["f0_hz"], ".", ms=1.2, color="C0")
@@ -59,7 +61,8 @@ def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_c
         # fixed ticks: with ~100 panels, automatic tick placement dominates the run time
         ax.yaxis.set_major_locator(FixedLocator([f_low, 0.5 * (f_low + f_high), f_high]))
         ax.xaxis.set_major_locator(MultipleLocator(1.0))
-        ax.tick_params(labelsize=6)
+        ax.tick_params(labelsize=6, length=2)
+        ax.set_xlim(0.0, spec.total_s)
     for ax in list(axes.flat)[len(glides):]:
         ax.axis("off")
     qualified = bool(glides["qualified"].iloc[0]) if len(glides) else False
@@ -67,7 +70,7 @@ def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_c
                  f"{'qualified' if qualified else 'disqualified'}; bars: [t_A, t_B] (orange), [t_a, t_b] (red)",
                  fontsize=9)
     # fixed margins instead of tight_layout, which measures every tick label of every panel
-    fig.subplots_adjust(left=0.03, right=0.995, bottom=0.02, top=1 - 0.35 / fig.get_figheight(),
+    fig.subplots_adjust(left=0.03, right=0.995, bottom=0.02, top=1 - 1.0 / fig.get_figheight(),
                         wspace=0.12, hspace=0.6)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=int(fcfg["dpi"]))
