@@ -18,7 +18,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from scipy import signal
 
 from .design import DIRECTIONS, SPEEDS, VOWELS, check_label
 
@@ -184,6 +183,8 @@ def rosenberg_pulse_train(duration_s: float, f0_hz: float, sample_rate_hz: int, 
 
 def formant_filter(source: np.ndarray, formants_hz, bandwidths_hz, sample_rate_hz: int) -> np.ndarray:
     """Cascade of second-order digital resonators (Klatt 1980), unity gain at 0 Hz."""
+    from scipy import signal  # imported here: scipy.signal costs ~1 s, and most users of this module never filter
+
     y = np.asarray(source, dtype=float)
     for f, bw in zip(formants_hz, bandwidths_hz):
         r = np.exp(-np.pi * bw / sample_rate_hz)
@@ -205,8 +206,10 @@ def vowel_sample(vowel: str, cue_cfg: dict, sample_rate_hz: int, amplitude: floa
     n = n_samples(float(cue_cfg["vowel_s"]), sample_rate_hz)
     wav = cue_cfg["vowel_wav"].get(vowel)
     if wav:
-        import soundfile as sf
         from math import gcd
+
+        import soundfile as sf
+        from scipy import signal
 
         path = Path(project_dir) / wav
         try:

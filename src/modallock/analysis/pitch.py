@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 import parselmouth
 
+from ..smk import progress
 from .recordings import Recording
 
 F0_COLUMNS = ("trial", "time_s", "f0_hz", "voiced")
@@ -67,43 +68,58 @@ def pitch_track(samples: np.ndarray, sample_rate_hz: float, start_s: float, pitc
     return np.asarray(pitch.xs(), dtype=np.float64), f0
 
 
-def extract_f0(rec: Recording, pitch_cfg: dict, clip_level: float = 0.999) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """f0 of every glide window of a recording, each WAV read once.
+def extract_f0(rec: Recording, pitch_cfgs: dict[str, dict], clip_level: float = 0.999,
+               log=None) -> tuple[dict[str, pd.DataFrame], pd.DataFrame]:
+    """f0 tracks of every glide window of a recording, each WAV read once for all tracks.
 
     Parameters
     ----------
     rec : Recording
         A validated recording (:func:`~modallock.analysis.recordings.load_recording`).
-    pitch_cfg : dict
-        Pitch parameters (``config['analysis']['pitch']``).
+    pitch_cfgs : dict
+        Track name -> pitch parameters (``config['analysis']['pitch']``-like); e.g. the
+        analysis track and the wide-range qualification track.
     clip_level : float
         ``|sample| >= clip_level`` (full scale 1) counts as clipped.
+    log : logging.Logger, optional
+        Progress of the glides, at most every few seconds.
 
     Returns
     -------
-    f0 : pandas.DataFrame
-        ``trial, time_s, f0_hz, voiced``; ``time_s`` from the trial's ``glide_onset_s``,
-        ``f0_hz`` NaN on unvoiced frames.
+    tracks : dict of pandas.DataFrame
+        Per track name: ``trial, time_s, f0_hz, voiced``; ``time_s`` from the trial's
+        ``glide_onset_s``, ``f0_hz`` NaN on unvoiced frames.
     audio : pandas.DataFrame
         Per trial: ``trial, peak, rms_dbfs, clipped_fraction`` of the window.
     """
-    parts, stats = [], []
-    for wav, rows in rec.trials.groupby("file", sort=False):
-        samples, fs = rec.read_audio(wav)
-        for row in rows.itertuples(index=False):
-            i0 = int(round(row.window_start_s * fs))
-            i1 = min(samples.size, int(round(row.window_end_s * fs)))
-            x = samples[i0:i1]
-            t, f0 = pitch_track(x, fs, i0 / fs, pitch_cfg)
-            parts.append(pd.DataFrame({"trial": row.trial, "time_s": t - row.glide_onset_s, "f0_hz": f0,
-                                       "voiced": np.isfinite(f0)}))
-            peak = float(np.max(np.abs(x))) if x.size else 0.0
-            rms = float(np.sqrt(np.mean(x**2))) if x.size else 0.0
-            stats.append({"trial": row.trial, "peak": peak,
-                          "rms_dbfs": 20 * np.log10(rms) if rms > 0 else -np.inf,
-                          "clipped_fraction": float(np.mean(np.abs(x) >= clip_level)) if x.size else 0.0})
-    f0 = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=F0_COLUMNS)
+    parts: dict[str, list] = {name: [] for name in pitch_cfgs}
+    stats = []
+
+    def windows():
+        for wav, rows in rec.trials.groupby("file", sort=False):
+            samples, fs = rec.read_audio(wav)  # each file read once
+            for row in rows.itertuples(index=False):
+                yield samples, fs, row
+
+    glides = windows() if log is None else progress(windows(), log, "glides", total=len(rec.trials))
+    for samples, fs, row in glides:
+        i0 = int(round(row.window_start_s * fs))
+        i1 = min(samples.size, int(round(row.window_end_s * fs)))
+        x = samples[i0:i1]
+        for name, cfg in pitch_cfgs.items():
+            t, f0 = pitch_track(x, fs, i0 / fs, cfg)
+            parts[name].append(pd.DataFrame({"trial": row.trial, "time_s": t - row.glide_onset_s, "f0_hz": f0,
+                                             "voiced": np.isfinite(f0)}))
+        peak = float(np.max(np.abs(x))) if x.size else 0.0
+        rms = float(np.sqrt(np.mean(x**2))) if x.size else 0.0
+        stats.append({"trial": row.trial, "peak": peak,
+                      "rms_dbfs": 20 * np.log10(rms) if rms > 0 else -np.inf,
+                      "clipped_fraction": float(np.mean(np.abs(x) >= clip_level)) if x.size else 0.0})
     order = {t: i for i, t in enumerate(rec.trials["trial"])}
-    f0 = f0.sort_values(["trial", "time_s"], key=lambda s: s.map(order) if s.name == "trial" else s,
-                        kind="stable").reset_index(drop=True)
-    return f0[list(F0_COLUMNS)], pd.DataFrame(stats)
+    tracks = {}
+    for name, chunks in parts.items():
+        f0 = pd.concat(chunks, ignore_index=True) if chunks else pd.DataFrame(columns=F0_COLUMNS)
+        f0 = f0.sort_values(["trial", "time_s"], key=lambda s: s.map(order) if s.name == "trial" else s,
+                            kind="stable").reset_index(drop=True)
+        tracks[name] = f0[list(F0_COLUMNS)]
+    return tracks, pd.DataFrame(stats)

@@ -37,8 +37,11 @@ def analyse_subject(subject: str, folder: str | Path, source: str, recordings_cf
     if log:
         log.info("%s: %d trials in %d file(s) validated", subject, len(rec.trials), len(rec.n_frames))
     clip = float(analysis_cfg["exclusion"]["clip_level"])
-    f0, audio = extract_f0(rec, analysis_cfg["pitch"], clip)
-    wide, _ = extract_f0(rec, {**analysis_cfg["pitch"], **analysis_cfg["qualification"]["pitch"]}, clip)
+    # both tracks from one read of the audio: the analysis track and the wide-range one
+    # on which the failure patterns are measured
+    wide_cfg = {**analysis_cfg["pitch"], **analysis_cfg["qualification"]["pitch"]}
+    tracks, audio = extract_f0(rec, {"f0": analysis_cfg["pitch"], "wide": wide_cfg}, clip, log=log)
+    f0, wide = tracks["f0"], tracks["wide"]
     glides, diagnostics = measure_glides(subject, rec.trials, f0, wide, audio, stimuli_cfg, analysis_cfg)
     glides, row = qualify(subject, source, glides, diagnostics, analysis_cfg["qualification"])
     if log:
