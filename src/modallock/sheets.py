@@ -33,6 +33,37 @@ class SheetError(ValueError):
     """A sheet (subjects.tsv, trials.csv) is malformed; the message names file, row and fix."""
 
 
+def check_columns(path: Path, columns, required, optional, header: str, separator: str,
+                  error: type[ValueError] = SheetError) -> None:
+    """Stop with ``error`` naming ``path`` if a required column is missing or an unknown one is present.
+
+    Parameters
+    ----------
+    path : Path
+        The sheet, for the message.
+    columns : sequence of str
+        The header found.
+    required, optional : sequence of str
+        The columns the sheet must and may have.
+    header : str
+        The header to suggest in the message.
+    separator : str
+        ``tab`` or ``comma``: an unknown column is often a file with the wrong separator.
+    """
+    missing = [c for c in required if c not in columns]
+    if missing:
+        raise error(
+            f"{path}: missing column(s) {', '.join(missing)}; the header must be {header} "
+            f"(found: {', '.join(columns)})"
+        )
+    unknown = [c for c in columns if c not in tuple(required) + tuple(optional)]
+    if unknown:
+        raise error(
+            f"{path}: unknown column(s) {', '.join(unknown)}; allowed: "
+            f"{', '.join(tuple(required) + tuple(optional))} (is the file {separator}-separated?)"
+        )
+
+
 def _as_int(value: str, path: Path, row: int, column: str, minimum: int) -> int:
     text = str(value).strip()
     if not re.fullmatch(r"[+-]?\d+", text):
@@ -73,18 +104,8 @@ def read_subjects(path: str | Path) -> pd.DataFrame:
         raise SheetError(f"subjects sheet {path} does not exist; create it (see README, 'Subjects')")
     raw = pd.read_csv(path, sep="\t", dtype=str, keep_default_na=False, comment=None)
     raw.columns = [c.strip() for c in raw.columns]
-    missing = [c for c in REQUIRED_COLUMNS if c not in raw.columns]
-    if missing:
-        raise SheetError(
-            f"{path}: missing column(s) {', '.join(missing)}; the sheet is tab-separated with the "
-            f"header: subject_id, n_blocks, seed, synthetic, notes (found: {', '.join(raw.columns)})"
-        )
-    unknown = [c for c in raw.columns if c not in REQUIRED_COLUMNS + OPTIONAL_COLUMNS]
-    if unknown:
-        raise SheetError(
-            f"{path}: unknown column(s) {', '.join(unknown)}; allowed: "
-            f"{', '.join(REQUIRED_COLUMNS + OPTIONAL_COLUMNS)} (is the file tab-separated?)"
-        )
+    check_columns(path, list(raw.columns), REQUIRED_COLUMNS, OPTIONAL_COLUMNS,
+                  "tab-separated subject_id, n_blocks, seed, synthetic, notes", "tab")
     if raw.empty:
         raise SheetError(f"{path}: no subjects listed; add at least one row")
     records = []

@@ -22,13 +22,13 @@ import pandas as pd
 import soundfile as sf
 
 from ..design import LEVELS
+from ..sheets import SUBJECT_ID, check_columns
 from ..stimuli import GlideSpec
 
 TRIALS_FILE = "trials.csv"
 SESSION_FILE = "session.wav"
 REQUIRED_COLUMNS = ("trial", "vowel", "direction", "speed", "glide_onset_s")
 OPTIONAL_COLUMNS = ("file",)
-SUBJECT_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]*$")
 #: Ids that name aggregate files or rows (results/glides/all.csv, summary rows).
 RESERVED_IDS = ("all", "summary", "qualified", "diagnostics")
 
@@ -138,18 +138,8 @@ def read_trials(path: str | Path) -> pd.DataFrame:
     except (pd.errors.ParserError, UnicodeDecodeError) as exc:
         raise RecordingError(f"{path} is not a readable CSV ({exc}); write it comma-separated, UTF-8") from None
     raw.columns = [str(c).strip() for c in raw.columns]
-    missing = [c for c in REQUIRED_COLUMNS if c not in raw.columns]
-    if missing:
-        raise RecordingError(
-            f"{path}: missing column(s) {', '.join(missing)}; the header must be "
-            f"{','.join(REQUIRED_COLUMNS)}[,file] (found: {', '.join(raw.columns)})"
-        )
-    unknown = [c for c in raw.columns if c not in REQUIRED_COLUMNS + OPTIONAL_COLUMNS]
-    if unknown:
-        raise RecordingError(
-            f"{path}: unknown column(s) {', '.join(unknown)}; allowed: "
-            f"{', '.join(REQUIRED_COLUMNS + OPTIONAL_COLUMNS)} (is the file comma-separated?)"
-        )
+    check_columns(path, list(raw.columns), REQUIRED_COLUMNS, OPTIONAL_COLUMNS,
+                  f"{','.join(REQUIRED_COLUMNS)}[,file]", "comma", error=RecordingError)
     if raw.empty:
         raise RecordingError(f"{path}: no trials listed; add one row per recorded trial")
     for col in raw.columns:
