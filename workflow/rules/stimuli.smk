@@ -60,7 +60,8 @@ rule stimuli_figures:
                       caption="../report/reference_glides.rst"),
         summary=report("results/stimuli/trial_list_summary.csv", category="1. Stimuli",
                        caption="../report/trial_list_summary.rst"),
-        counts="results/stimuli/condition_counts.csv",
+        counts=report("results/stimuli/condition_counts.csv", category="1. Stimuli",
+                      caption="../report/condition_counts.rst"),
     params:
         stimuli=config["stimuli"],
         trials=config["trials"],
