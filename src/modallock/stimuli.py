@@ -259,8 +259,6 @@ def write_stimulus_set(stimuli_cfg: dict, stimuli_dir: str | Path, project_dir: 
         The manifest, columns :data:`MANIFEST_COLUMNS` (one row per file; ``vowel``,
         ``direction``, ``speed``, ``offset_hz`` empty where they do not apply).
     """
-    import soundfile as sf
-
     stimuli_dir = Path(stimuli_dir)
     fs = int(stimuli_cfg["sample_rate_hz"])
     rows = []

@@ -29,6 +29,13 @@ class TrialListError(RuntimeError):
     """The constraints of the trial list cannot be met (or a list violates them)."""
 
 
+def constraints_from_config(trials_cfg: dict) -> dict:
+    """The design's constraints from ``config['trials']``, as keyword arguments of
+    :func:`make_trial_list` and :func:`find_violations` (the search budget aside)."""
+    keys = ("block_size", "repeats_per_block", "max_identical_stimulus_run", "max_identical_factor_run")
+    return {k: int(trials_cfg[k]) for k in keys}
+
+
 def subject_seed(subject_id: str, base_seed: int) -> int:
     """Seed of a subject's trial list, derived from the id and the config's base seed.
 
@@ -293,3 +300,18 @@ def summarise_trial_list(subject: str, table: pd.DataFrame, **constraints) -> tu
     counts = table.groupby(["block", *FACTORS]).size().rename("count").reset_index()
     counts.insert(0, "subject", subject)
     return summary, counts
+
+
+def summarise_trial_lists(subjects, paths, trials_cfg: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """:func:`summarise_trial_list` over several subjects' trial-list CSV files.
+
+    Returns
+    -------
+    summary : pandas.DataFrame
+        One row per subject.
+    counts : pandas.DataFrame
+        Long format ``subject, block, vowel, direction, speed, count``.
+    """
+    constraints = constraints_from_config(trials_cfg)
+    parts = [summarise_trial_list(subject, pd.read_csv(path), **constraints) for subject, path in zip(subjects, paths)]
+    return pd.DataFrame([summary for summary, _ in parts]), pd.concat([counts for _, counts in parts])

@@ -8,7 +8,7 @@ import pandas as pd
 import parselmouth
 import pytest
 
-from modallock.analysis import FAILURES, GLIDE_COLUMNS, analyse_subject, failure_pattern
+from modallock.analysis import GLIDE_COLUMNS, analyse_subject, failure_pattern
 from modallock.analysis.figures import glide_figure
 from modallock.analysis.glides import summarise
 from modallock.dr import duration_ratio

@@ -1,7 +1,6 @@
 """Session playback and schedule: the schedule locates every stimulus in the WAV to the sample."""
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from modallock.session import SCHEDULE_COLUMNS, cue_duration_s, schedule, session_playback

@@ -1,7 +1,6 @@
 """Reference glides and cues, measured from the WAV files they are written to."""
 
 import numpy as np
-import pandas as pd
 import pytest
 import soundfile as sf
 

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from modallock.design import CONDITIONS, Condition
+from modallock.design import Condition
 from modallock.trials import (
     TrialListError,
     find_violations,
