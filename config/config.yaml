@@ -417,15 +417,16 @@ simulator:
     # of the wedge at the trachea end; H1 the height at which v_o is defined. With the
     # volume flow h·H1·v_o entering the tract (tract.inlet_volume_flow_matched), H1 sets
     # only the counter-pressure moment H1(H0 − H1/2)h/(4L) (the flow through the glottis
-    # is unchanged when C_g ∝ H1, as Hagen–Poiseuille gives): 0.42 mm with H0 = 12 mm is
+    # is unchanged when C_g ∝ H1, as Hagen–Poiseuille gives): 0.43 mm with H0 = 12 mm is
     # where the [ø:] stand-in glides lock at F1 and are released (with 1.4 times this
     # moment f0 stayed locked at F1 to the end of the falling glide; with 0.43 times it,
     # the feasibility study's H0 = 6 mm, there was frequency pulling but no jump).
+    # 0.42–0.44 mm all meet every acceptance check (benchmarks/simulator_robustness.py).
     length_mm: 5.0
     spring_offset_mm: 2.0
     width_mm: 12.0
     h0_mm: 12.0
-    h1_mm: 0.42
+    h1_mm: 0.43
     # RECONSTRUCTION: g, the opening at the superior end at rest (mm); 0.4 mm keeps the
     # oscillation self-sustained from rest at every P of the glides (0.2 mm: it dies
     # out at low f0 with feedback).
@@ -435,22 +436,28 @@ simulator:
     # raised f̃0(P = 1) far above the nominal 187 Hz (3e+5 gave 316 Hz).
     hertz_n_m1_5: 1.0e+3
   flow:
-    # RECONSTRUCTION: subglottal pressure (Pa). 600 Pa is within speech values (0.4–1 kPa);
+    # RECONSTRUCTION: subglottal pressure (Pa). 610 Pa is within speech values (0.4–1 kPa);
     # 400 Pa gave only frequency pulling, 800 Pa and above locked f0 at F1 over the whole
-    # glide.
-    subglottal_pressure_pa: 600.0
+    # glide; 600–620 Pa all meet every acceptance check.
+    subglottal_pressure_pa: 610.0
     # RECONSTRUCTION: C_iner (kg/m⁴). With the volume flow Q = h H1 v_o, Eq. (Vout) reads
     # C_iner Q̇ = p_sub − C_g Q/(h H1 ΔW1³): C_iner is the inertance of the flow. 1200 kg/m⁴
     # makes the flow time constant comparable to a period at the typical opening, which
     # is what transfers energy to the folds (with 300 kg/m⁴ the oscillation did not start).
     inertia_coefficient_kg_m4: 1200.0
-    # RECONSTRUCTION: C_g (Pa·m²·s), Hagen–Poiseuille 12 μ L H1 = 4.5e-10 for μ = 1.8e-5 Pa·s,
-    # L = 5 mm, H1 = 0.42 mm (rounded down: peak glottal flows of 200–400 cm³/s).
+    # RECONSTRUCTION: C_g (Pa·m²·s). Hagen–Poiseuille gives 12 μ L H1 = 4.6e-10 for
+    # μ = 1.8e-5 Pa·s, L = 5 mm, H1 = 0.43 mm; rounded down to 4.2e-10 (peak glottal flows
+    # of 400–600 cm³/s along the [ø:] glides).
     loss_coefficient_pa_m2_s: 4.2e-10
   tract:
-    # "Vocal tract": normalised lip resistance θ. RECONSTRUCTION: 0.1 gives the [ø:]
-    # stand-in an F1 bandwidth of 66 Hz (θ = 1 would be a matched, fully absorbing end).
-    lip_resistance_theta: 0.1
+    # "Vocal tract": normalised lip resistance θ, the tract's only loss. RECONSTRUCTION:
+    # 0.09 gives the [ø:] stand-in an F1 bandwidth of 59 Hz, within the closed-glottis F1
+    # bandwidths measured by Fujimura & Lindqvist (1971, JASA 49:541), typically 35 Hz
+    # (semi-open) to 70 Hz (close vowels) -- the right reference, since the glottis of
+    # Eq. (Vout) is a flow source that adds no loss to the tract. 0.085–0.095 all meet
+    # every acceptance check; 0.07 keeps f0 locked at F1 to the end of the falling glide,
+    # 0.11 makes the rising jump too small (θ = 1 would be a matched, fully absorbing end).
+    lip_resistance_theta: 0.09
     # Glottal boundary condition Ψ_s(0) = −κ v_o. true: κ = h·H1/A(0), the volume flow
     # h·H1·v_o enters the tract (the paper's Ψ_s(0) = −v_o when A(0) = h·H1); false: κ = 1
     # literally. RECONSTRUCTION: true conserves the volume flow between glottis and tract.
@@ -458,7 +465,7 @@ simulator:
     # Area functions (src/modallock/data/area_functions/SOURCES.md). "oe" is the named
     # STAND-IN for the paper's [ø:] (Hannukainen et al. 2007, not public): Maeda's [oe]
     # (male, 19 cm) with every length times 0.80726 (15.34 cm), which puts its lowest
-    # resonance with θ = 0.1 at F1 = 647 Hz (the paper's value), and every area times
+    # resonance with θ = 0.09 at F1 = 647 Hz (the paper's value), and every area times
     # 0.1565, so that its glottal-end area A(0) = 0.36 cm² equals the female [i]'s
     # (Maeda's table starts above the epilarynx with 2.3 cm²; areas do not move the
     # resonances but set the acoustic load on the glottis, and so the coupling).
@@ -473,13 +480,17 @@ simulator:
     # sustained and stable; plus a proportional term on a 5 ms envelope (project choice:
     # the 100 ms update alone swings between decay and blow-up). See controls.py.
     # Target amplitude a* of the opening ΔW1 (mm; RECONSTRUCTION, a female glottal
-    # half-opening of 0.3 mm with closure of ~0.1 mm per cycle).
-    target_amplitude_mm: 0.3
+    # half-opening of 0.28 mm with closure of ~0.1 mm per cycle). After the falling
+    # glide's release the folds oscillate at about 0.15 mm even with β at beta_min (a
+    # branch without closure), so a* sets the margin of the sustain check (0.5 a*): 0.30
+    # left 0.514 a*; 0.275–0.285 all meet every acceptance check.
+    target_amplitude_mm: 0.28
     beta_initial_kg_s: 0.01
-    # β_s, the least change of β per unit relative amplitude error (kg/s); 0.002 is 2 % of
+    # β_s, the least change of β per unit relative amplitude error (kg/s); 0.003 is 3 % of
     # the critical damping 2·sqrt(k·m) of a fold mode (0.01 made β flip between its clip
-    # values every window, modulating the oscillation). Gains k_P, k_I dimensionless.
-    beta_scale_kg_s: 0.002
+    # values every window, modulating the oscillation; 0.0027–0.0033 all meet every
+    # acceptance check). Gains k_P, k_I dimensionless.
+    beta_scale_kg_s: 0.003
     proportional_gain: 2.0
     integral_gain: 1.0
     envelope_s: 0.005

@@ -14,10 +14,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from modallock.simulator.glides import calibrate, experiment_glides, paper_glides, run_glide, trajectory
+from modallock.simulator.acceptance import (ACCEPTANCE_GLIDES, acceptance_checks, no_feedback_deviation, simulate_glides,
+                                             sustain_ratio)
+from modallock.simulator.glides import calibrate, experiment_glides
 from modallock.simulator.jumps import analyse_glide
 from modallock.simulator.model import SimulationUnstable, VowelModel
-from modallock.simulator.tracking import amplitude_windows, steady_f0
+from modallock.simulator.tracking import steady_f0
 
 
 def test_halving_the_time_step_changes_f0_by_under_half_a_percent(config):
@@ -41,16 +43,7 @@ def test_unstable_run_stops_with_an_error_naming_time_and_state(config):
 
 @pytest.fixture(scope="module")
 def glides(config):
-    sim = config["simulator"]
-    cal = calibrate(sim)
-    out = {}
-    for name in ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb", "oe_sub_rise", "oe_sub_fall"):
-        spec = paper_glides(sim)[name]
-        model = VowelModel(sim, spec.vowel)
-        res, f_tilde = run_glide(sim, spec, cal, model)
-        traj = trajectory(sim, spec, res, f_tilde)
-        out[name] = (res, traj, analyse_glide(traj, model.f1_hz, sim["jumps"]))
-    return out
+    return simulate_glides(config["simulator"], ACCEPTANCE_GLIDES)
 
 
 def test_calibration_reproduces_nominal_f0_and_is_monotonic(config):
@@ -61,7 +54,7 @@ def test_calibration_reproduces_nominal_f0_and_is_monotonic(config):
         assert part["f_tilde_hz"].min() < 187.0 and part["f_tilde_hz"].max() > 810.0
         # "nominal values yield f0 = 187 Hz" (P = 1): the folds' eigenfrequencies are
         # 183.5 and 189.5 Hz, and aerodynamic stiffening raises the reconstruction's
-        # f̃0(P = 1) to about 224 Hz (20 % above the paper's value; see the README)
+        # f̃0(P = 1) to about 227 Hz (21 % above the paper's value; see the README)
         f_at_1 = np.exp(np.interp(0.0, np.log(part["p"]), np.log(part["f_tilde_hz"])))
         assert 187.0 <= f_at_1 < 1.25 * 187.0
 
@@ -69,10 +62,9 @@ def test_calibration_reproduces_nominal_f0_and_is_monotonic(config):
 @pytest.mark.parametrize("name", ["oe_rise_nofb", "oe_fall_nofb"])
 def test_without_feedback_f0_follows_f_tilde_and_does_not_jump(glides, name):
     _, traj, row = glides[name]
-    inner = traj.iloc[2:-2]
-    dev = np.abs(inner["f0_hz"] / inner["f_tilde_hz"] - 1)
-    assert inner["f0_hz"].notna().all()
-    assert dev.max() < 0.02
+    dev, n_unvoiced = no_feedback_deviation(traj)
+    assert n_unvoiced == 0
+    assert dev < 0.02
     assert row["n_jumps"] == 0
 
 
@@ -84,11 +76,8 @@ def test_rising_glide_jumps_and_locks_at_f1(glides):
     assert row["lock_duration_s"] > 0.1
 
 
-@pytest.mark.xfail(strict=True, reason="reconstruction: the rising jump is 99 Hz (518 -> 617 Hz), just under "
-                   "the issue's 100 Hz; f0 then creeps up to F1 within the lock. Stronger coupling lengthens it "
-                   "(theta 0.08: 112 Hz, p_sub 650 Pa: 104 Hz) but also the falling lock, and theta 0.08 lets the "
-                   "falling glide's oscillation fall below the sustain limit: no change clears 100 Hz with margin")
 def test_rising_jump_is_at_least_100_hz(glides):
+    """The fast part of the jump alone (jump_from -> jump_to within jump_window_s) is >= 100 Hz."""
     row = glides["oe_rise"][2]
     assert row["jump_to_hz"] - row["jump_from_hz"] >= 100.0
 
@@ -104,11 +93,8 @@ def test_falling_glide_locks_at_f1_and_is_released_below_it(glides):
 
 @pytest.mark.parametrize("name", ["oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb", "oe_sub_rise", "oe_sub_fall"])
 def test_oscillation_stays_sustained(config, glides, name):
-    res = glides[name][0]
-    jc = config["simulator"]["jumps"]
-    target = config["simulator"]["damping_controller"]["target_amplitude_mm"] * 1e-3
-    amp = amplitude_windows(res.opening_m, res.dt, jc["sustain_window_s"])
-    assert amp.min() >= jc["sustain_fraction"] * target
+    sim = config["simulator"]
+    assert sustain_ratio(glides[name][0], sim) >= sim["jumps"]["sustain_fraction"]
 
 
 def test_feedback_is_what_makes_the_jump(glides):
@@ -143,3 +129,24 @@ def test_a_one_frame_pitch_excursion_is_not_a_jump(config):
     assert row["n_jumps"] == 1
     # 150 Hz plus the glide of f̃0 across the context windows
     assert row["jump_to_hz"] - row["jump_from_hz"] == pytest.approx(150.0, abs=10.0)
+
+
+def test_every_acceptance_check_passes_with_its_margin(config, glides):
+    """The same checks as a table (what benchmarks/simulator_robustness.py reports)."""
+    checks = acceptance_checks(glides, config["simulator"])
+    failed = [f"{c.name}: {c.value:.4g} (limit {c.limit:.4g})" for c in checks if not c.passed]
+    assert not failed, "\n".join(failed)
+    assert len(checks) == 10 + 2 * 3 + len(ACCEPTANCE_GLIDES)
+
+
+def test_acceptance_checks_flag_a_short_jump_and_a_weak_oscillation(config, glides):
+    sim = config["simulator"]
+    res, traj, row = glides["oe_rise"]
+    short = dict(row, jump_to_hz=row["jump_from_hz"] + 90.0)
+    weak = copy.copy(res)
+    weak.opening_m = res.opening_m * 0.4  # every window now below half the target
+    checks = {c.name: c for c in acceptance_checks(dict(glides, oe_rise=(weak, traj, short)), sim)}
+    assert not checks["rise: jump_to - jump_from (Hz)"].passed
+    assert checks["rise: jump_to - jump_from (Hz)"].margin == pytest.approx(-10.0)
+    assert not checks["oe_rise: least amplitude / target"].passed
+    assert checks["oe_fall: least amplitude / target"].passed

@@ -46,8 +46,9 @@ def test_standin_is_scaled_to_the_papers_f1(config):
     model = VowelModel(config["simulator"], "oe")
     assert model.f1_hz == pytest.approx(647.0, rel=5e-3)
     f, bw = model.formants(1)
-    # θ = 0.1: a bandwidth of the order of the feasibility study's 66 Hz
-    assert 40 < bw[0] < 100
+    # the configured θ (0.09: 59 Hz) keeps B1 inside the closed-glottis F1 bandwidths of
+    # Fujimura & Lindqvist (1971), typically 35 Hz (semi-open) to 70 Hz (close vowels)
+    assert 35 < bw[0] < 70
 
 
 def test_packaged_area_functions_are_the_shared_ones(config):

@@ -1,0 +1,122 @@
+"""The issue's acceptance checks of the simulated glides, as named numbers with their limits.
+
+Paper, "f0–F1 crossover" and "Glides near subharmonics of F1"; the checks are those of
+the simulator's acceptance (tests/simulator/test_simulation.py asserts each one, and
+``benchmarks/simulator_robustness.py`` runs them around the configured parameters):
+
+* with feedback the rising glide jumps by at least 100 Hz (``jump_to − jump_from``, the
+  fast part of the jump only) from below 0.9 F1 and locks within 5 % of F1 for more
+  than 0.1 s;
+* the falling glide locks within 5 % of F1, jumps down and is released below 0.9 F1,
+  with φ_d > φ_u > 0 (the paper's observation);
+* without feedback f0 follows f̃0 within 2 % (no missing frame) and does not jump;
+* every glide stays sustained: no window of ``sustain_window_s`` in which the opening's
+  half peak-to-peak falls below ``sustain_fraction`` of the controller's target.
+
+Each check is a :class:`Check` with its value, its limit and a margin in the direction
+of passing (positive = passes), so that a parameter scan can say not only whether a
+set passes but by how much.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: The glides the checks need (``simulator.glides`` names).
+ACCEPTANCE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb", "oe_sub_rise", "oe_sub_fall")
+
+#: The issue's limits (fixed by the issue, not project parameters).
+MIN_RISING_JUMP_HZ = 100.0
+LOCK_TOLERANCE = 0.05
+BELOW_F1 = 0.9
+MIN_LOCK_S = 0.1
+NO_FEEDBACK_TOLERANCE = 0.02
+
+
+@dataclass(frozen=True)
+class Check:
+    """One acceptance check: ``name``, measured ``value``, ``limit`` and signed ``margin``."""
+
+    name: str
+    value: float
+    limit: float
+    margin: float
+
+    @property
+    def passed(self) -> bool:
+        return bool(np.isfinite(self.margin) and self.margin > 0)
+
+
+def simulate_glides(sim_cfg: dict, names=ACCEPTANCE_GLIDES, calibration=None) -> dict:
+    """Run the named glides: ``name -> (SimulationResult, trajectory, jumps row)``."""
+    from .glides import calibrate, paper_glides, run_glide, trajectory
+    from .jumps import analyse_glide
+    from .model import VowelModel
+
+    cal = calibrate(sim_cfg) if calibration is None else calibration
+    specs = paper_glides(sim_cfg)
+    out = {}
+    for name in names:
+        spec = specs[name]
+        model = VowelModel(sim_cfg, spec.vowel)
+        res, f_tilde = run_glide(sim_cfg, spec, cal, model)
+        traj = trajectory(sim_cfg, spec, res, f_tilde)
+        out[name] = (res, traj, analyse_glide(traj, model.f1_hz, sim_cfg["jumps"]))
+    return out
+
+
+def sustain_ratio(res, sim_cfg: dict) -> float:
+    """Least opening amplitude over windows of ``sustain_window_s``, relative to the target."""
+    from .tracking import amplitude_windows
+
+    jc = sim_cfg["jumps"]
+    target = sim_cfg["damping_controller"]["target_amplitude_mm"] * 1e-3
+    return float(amplitude_windows(res.opening_m, res.dt, jc["sustain_window_s"]).min() / target)
+
+
+def no_feedback_deviation(traj) -> tuple[float, int]:
+    """Largest ``|f0/f̃0 − 1|`` and the number of unvoiced frames (first and last two frames skipped)."""
+    inner = traj.iloc[2:-2]
+    return (float(np.nanmax(np.abs(inner["f0_hz"] / inner["f_tilde_hz"] - 1))),
+            int(inner["f0_hz"].isna().sum()))
+
+
+def acceptance_checks(glides: dict, sim_cfg: dict) -> list[Check]:
+    """Every acceptance check of :func:`simulate_glides`' output, in the module docstring's order."""
+    nan = float("nan")
+    rise, fall = glides["oe_rise"][2], glides["oe_fall"][2]
+    f1 = rise["f1_hz"]
+    checks = []
+
+    def add(name, value, limit, margin):
+        checks.append(Check(name, float(value), float(limit), float(margin)))
+
+    add("rise: n_jumps", rise["n_jumps"], 1, rise["n_jumps"] - 0.5)
+    add("rise: jump_to - jump_from (Hz)", rise["jump_to_hz"] - rise["jump_from_hz"], MIN_RISING_JUMP_HZ,
+        rise["jump_to_hz"] - rise["jump_from_hz"] - MIN_RISING_JUMP_HZ)
+    add("rise: jump_from (Hz)", rise["jump_from_hz"], BELOW_F1 * f1, BELOW_F1 * f1 - rise["jump_from_hz"])
+    add("rise: |lock/F1 - 1|", abs(rise["lock_f0_hz"] / f1 - 1), LOCK_TOLERANCE,
+        LOCK_TOLERANCE - abs(rise["lock_f0_hz"] / f1 - 1))
+    add("rise: lock_duration (s)", rise["lock_duration_s"], MIN_LOCK_S, rise["lock_duration_s"] - MIN_LOCK_S)
+    add("fall: |lock/F1 - 1|", abs(fall["lock_f0_hz"] / f1 - 1), LOCK_TOLERANCE,
+        LOCK_TOLERANCE - abs(fall["lock_f0_hz"] / f1 - 1))
+    add("fall: release f_tilde (Hz)", fall["release_f_tilde_hz"], BELOW_F1 * f1,
+        BELOW_F1 * f1 - fall["release_f_tilde_hz"])
+    add("fall: jump_from - jump_to (Hz)", fall["jump_from_hz"] - fall["jump_to_hz"], 0.0,
+        fall["jump_from_hz"] - fall["jump_to_hz"])
+    add("phi_u (Hz)", rise["phi_hz"], 0.0, rise["phi_hz"])
+    add("phi_d - phi_u (Hz)", fall["phi_hz"] - rise["phi_hz"], 0.0, fall["phi_hz"] - rise["phi_hz"])
+    for name in ("oe_rise_nofb", "oe_fall_nofb"):
+        if name not in glides:
+            continue
+        dev, n_unvoiced = no_feedback_deviation(glides[name][1])
+        add(f"{name}: max |f0/f_tilde - 1|", dev, NO_FEEDBACK_TOLERANCE, NO_FEEDBACK_TOLERANCE - dev)
+        add(f"{name}: unvoiced frames", n_unvoiced, 0, 0.5 - n_unvoiced)
+        add(f"{name}: n_jumps", glides[name][2]["n_jumps"], 0, 0.5 - glides[name][2]["n_jumps"])
+    fraction = sim_cfg["jumps"]["sustain_fraction"]
+    for name, (res, _, _) in glides.items():
+        ratio = sustain_ratio(res, sim_cfg)
+        add(f"{name}: least amplitude / target", ratio, fraction, ratio - fraction)
+    return [c if np.isfinite(c.value) else Check(c.name, nan, c.limit, nan) for c in checks]
