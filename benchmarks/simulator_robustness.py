@@ -24,6 +24,8 @@ from modallock.config import load_config
 
 #: Parameter (path under ``simulator``) and its step: about the spread over which a
 #: reconstruction could claim the value (a few per cent; 0.005 of θ is ±6 % of B1).
+#: H1 is moved alone (C_g kept), so its runs change the glottal flow a little too, not
+#: only the counter-pressure moment.
 STEPS = {
     "tract.lip_resistance_theta": 0.005,
     "folds.h1_mm": 0.01,
@@ -57,18 +59,18 @@ def evaluate(args: tuple[dict, str]) -> str:
     sim, label = args
     try:
         glides = simulate_glides(sim)
+        checks = acceptance_checks(glides, sim)
     except Exception as exc:  # a parameter set the model cannot run is a failed run, not a crash
-        return f"{label:<44} FAIL  {type(exc).__name__}: {str(exc).splitlines()[0][:80]}"
-    checks = acceptance_checks(glides, sim)
+        return f"{label:<48} FAIL  {type(exc).__name__}: {str(exc).splitlines()[0][:80]}"
     by_name = {c.name: c for c in checks}
     rise, fall = glides["oe_rise"][2], glides["oe_fall"][2]
     sustain = min(c.value for c in checks if c.name.endswith("least amplitude / target"))
     dev = max(c.value for c in checks if c.name.endswith("max |f0/f_tilde - 1|"))
     failed = [c.name for c in checks if not c.passed]
-    return (f"{label:<44} {'pass' if not failed else 'FAIL'}  "
-            f"jump={by_name['rise: jump_to - jump_from (Hz)'].value:6.1f} Hz  sustain={sustain:5.3f}  "
-            f"nofb_dev={dev:6.4f}  phi_u={rise['phi_hz']:5.1f}  phi_d={fall['phi_hz']:5.1f}  "
-            f"release={fall['release_f_tilde_hz']:5.1f} Hz" + (f"  failed: {'; '.join(failed)}" if failed else ""))
+    return (f"{label:<48} {'pass' if not failed else 'FAIL'}  "
+            f"jump_hz={by_name['rise: jump_to - jump_from (Hz)'].value:.1f}  sustain={sustain:.3f}  "
+            f"nofb_dev={dev:.4f}  phi_u_hz={rise['phi_hz']:.1f}  phi_d_hz={fall['phi_hz']:.1f}  "
+            f"release_hz={fall['release_f_tilde_hz']:.1f}" + (f"  failed: {'; '.join(failed)}" if failed else ""))
 
 
 def main() -> None:

@@ -447,7 +447,7 @@ simulator:
     inertia_coefficient_kg_m4: 1200.0
     # RECONSTRUCTION: C_g (Pa·m²·s). Hagen–Poiseuille gives 12 μ L H1 = 4.6e-10 for
     # μ = 1.8e-5 Pa·s, L = 5 mm, H1 = 0.43 mm; rounded down to 4.2e-10 (peak glottal flows
-    # of 400–600 cm³/s along the [ø:] glides).
+    # of 340–600 cm³/s along the 2 s [ø:] glides, up to ~1250 cm³/s in the slow ones).
     loss_coefficient_pa_m2_s: 4.2e-10
   tract:
     # "Vocal tract": normalised lip resistance θ, the tract's only loss. RECONSTRUCTION:
@@ -455,8 +455,8 @@ simulator:
     # bandwidths measured by Fujimura & Lindqvist (1971, JASA 49:541), typically 35 Hz
     # (semi-open) to 70 Hz (close vowels) -- the right reference, since the glottis of
     # Eq. (Vout) is a flow source that adds no loss to the tract. 0.085–0.095 all meet
-    # every acceptance check; 0.07 keeps f0 locked at F1 to the end of the falling glide,
-    # 0.11 makes the rising jump too small (θ = 1 would be a matched, fully absorbing end).
+    # every acceptance check (0.11 too, with a 113 Hz rising jump); 0.07 keeps f0 locked at
+    # F1 to the end of the falling glide (θ = 1 would be a matched, fully absorbing end).
     lip_resistance_theta: 0.09
     # Glottal boundary condition Ψ_s(0) = −κ v_o. true: κ = h·H1/A(0), the volume flow
     # h·H1·v_o enters the tract (the paper's Ψ_s(0) = −v_o when A(0) = h·H1); false: κ = 1
@@ -482,8 +482,9 @@ simulator:
     # Target amplitude a* of the opening ΔW1 (mm; RECONSTRUCTION, a female glottal
     # half-opening of 0.28 mm with closure of ~0.1 mm per cycle). After the falling
     # glide's release the folds oscillate at about 0.15 mm even with β at beta_min (a
-    # branch without closure), so a* sets the margin of the sustain check (0.5 a*): 0.30
-    # left 0.514 a*; 0.275–0.285 all meet every acceptance check.
+    # branch without closure), so a* sets the margin of the sustain check (0.5 a*): with
+    # the other values as configured 0.30 gives 0.499 a* (fails), 0.28 gives 0.52 a*;
+    # 0.275–0.285 all meet every acceptance check.
     target_amplitude_mm: 0.28
     beta_initial_kg_s: 0.01
     # β_s, the least change of β per unit relative amplitude error (kg/s); 0.003 is 3 % of

@@ -14,8 +14,8 @@ the simulator's acceptance (tests/simulator/test_simulation.py asserts each one,
   half peak-to-peak falls below ``sustain_fraction`` of the controller's target.
 
 Each check is a :class:`Check` with its value, its limit and a margin in the direction
-of passing (positive = passes), so that a parameter scan can say not only whether a
-set passes but by how much.
+of passing (``margin >= 0`` passes, as the issue's "at least"), so that a parameter scan
+can say not only whether a set passes but by how much.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 #: The glides the checks need (``simulator.glides`` names).
 ACCEPTANCE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb", "oe_sub_rise", "oe_sub_fall")
@@ -33,6 +34,9 @@ LOCK_TOLERANCE = 0.05
 BELOW_F1 = 0.9
 MIN_LOCK_S = 0.1
 NO_FEEDBACK_TOLERANCE = 0.02
+#: Frames skipped at each end of a trajectory in the no-feedback comparison: Praat's
+#: analysis window reaches past the start and end of the signal there.
+EDGE_FRAMES = 2
 
 
 @dataclass(frozen=True)
@@ -46,11 +50,16 @@ class Check:
 
     @property
     def passed(self) -> bool:
-        return bool(np.isfinite(self.margin) and self.margin > 0)
+        """True if the margin is finite and not negative (a NaN value fails)."""
+        return bool(np.isfinite(self.margin) and self.margin >= 0)
 
 
-def simulate_glides(sim_cfg: dict, names=ACCEPTANCE_GLIDES, calibration=None) -> dict:
-    """Run the named glides: ``name -> (SimulationResult, trajectory, jumps row)``."""
+def simulate_glides(sim_cfg: dict, names: tuple[str, ...] = ACCEPTANCE_GLIDES,
+                    calibration: pd.DataFrame | None = None) -> dict:
+    """Run the named glides: ``name -> (SimulationResult, trajectory, jumps row)``.
+
+    ``calibration`` is the f̃0(P) table of :func:`~.glides.calibrate` (computed if None).
+    """
     from .glides import calibrate, paper_glides, run_glide, trajectory
     from .jumps import analyse_glide
     from .model import VowelModel
@@ -77,14 +86,23 @@ def sustain_ratio(res, sim_cfg: dict) -> float:
 
 
 def no_feedback_deviation(traj) -> tuple[float, int]:
-    """Largest ``|f0/f̃0 − 1|`` and the number of unvoiced frames (first and last two frames skipped)."""
-    inner = traj.iloc[2:-2]
+    """Largest ``|f0/f̃0 − 1|`` and the number of unvoiced frames (``EDGE_FRAMES`` skipped at each end)."""
+    inner = traj.iloc[EDGE_FRAMES:-EDGE_FRAMES]
     return (float(np.nanmax(np.abs(inner["f0_hz"] / inner["f_tilde_hz"] - 1))),
             int(inner["f0_hz"].isna().sum()))
 
 
 def acceptance_checks(glides: dict, sim_cfg: dict) -> list[Check]:
-    """Every acceptance check of :func:`simulate_glides`' output, in the module docstring's order."""
+    """Every acceptance check of :func:`simulate_glides`' output, in the module docstring's order.
+
+    Raises
+    ------
+    KeyError
+        If a glide of ``ACCEPTANCE_GLIDES`` is missing from ``glides``.
+    """
+    missing = [name for name in ACCEPTANCE_GLIDES if name not in glides]
+    if missing:
+        raise KeyError(f"acceptance checks need the glides {', '.join(missing)} (simulator.glides)")
     nan = float("nan")
     rise, fall = glides["oe_rise"][2], glides["oe_fall"][2]
     f1 = rise["f1_hz"]
@@ -100,17 +118,16 @@ def acceptance_checks(glides: dict, sim_cfg: dict) -> list[Check]:
     add("rise: |lock/F1 - 1|", abs(rise["lock_f0_hz"] / f1 - 1), LOCK_TOLERANCE,
         LOCK_TOLERANCE - abs(rise["lock_f0_hz"] / f1 - 1))
     add("rise: lock_duration (s)", rise["lock_duration_s"], MIN_LOCK_S, rise["lock_duration_s"] - MIN_LOCK_S)
-    add("fall: |lock/F1 - 1|", abs(fall["lock_f0_hz"] / f1 - 1), LOCK_TOLERANCE,
-        LOCK_TOLERANCE - abs(fall["lock_f0_hz"] / f1 - 1))
-    add("fall: release f_tilde (Hz)", fall["release_f_tilde_hz"], BELOW_F1 * f1,
-        BELOW_F1 * f1 - fall["release_f_tilde_hz"])
+    f1_fall = fall["f1_hz"]
+    add("fall: |lock/F1 - 1|", abs(fall["lock_f0_hz"] / f1_fall - 1), LOCK_TOLERANCE,
+        LOCK_TOLERANCE - abs(fall["lock_f0_hz"] / f1_fall - 1))
+    add("fall: release f_tilde (Hz)", fall["release_f_tilde_hz"], BELOW_F1 * f1_fall,
+        BELOW_F1 * f1_fall - fall["release_f_tilde_hz"])
     add("fall: jump_from - jump_to (Hz)", fall["jump_from_hz"] - fall["jump_to_hz"], 0.0,
         fall["jump_from_hz"] - fall["jump_to_hz"])
     add("phi_u (Hz)", rise["phi_hz"], 0.0, rise["phi_hz"])
     add("phi_d - phi_u (Hz)", fall["phi_hz"] - rise["phi_hz"], 0.0, fall["phi_hz"] - rise["phi_hz"])
     for name in ("oe_rise_nofb", "oe_fall_nofb"):
-        if name not in glides:
-            continue
         dev, n_unvoiced = no_feedback_deviation(glides[name][1])
         add(f"{name}: max |f0/f_tilde - 1|", dev, NO_FEEDBACK_TOLERANCE, NO_FEEDBACK_TOLERANCE - dev)
         add(f"{name}: unvoiced frames", n_unvoiced, 0, 0.5 - n_unvoiced)
