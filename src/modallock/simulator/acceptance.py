@@ -103,37 +103,34 @@ def acceptance_checks(glides: dict, sim_cfg: dict) -> list[Check]:
     missing = [name for name in ACCEPTANCE_GLIDES if name not in glides]
     if missing:
         raise KeyError(f"acceptance checks need the glides {', '.join(missing)} (simulator.glides)")
-    nan = float("nan")
     rise, fall = glides["oe_rise"][2], glides["oe_fall"][2]
-    f1 = rise["f1_hz"]
     checks = []
 
-    def add(name, value, limit, margin):
-        checks.append(Check(name, float(value), float(limit), float(margin)))
+    def at_least(name, value, limit):
+        checks.append(Check(name, float(value), float(limit), float(value) - float(limit)))
 
-    add("rise: n_jumps", rise["n_jumps"], 1, rise["n_jumps"] - 0.5)
-    add("rise: jump_to - jump_from (Hz)", rise["jump_to_hz"] - rise["jump_from_hz"], MIN_RISING_JUMP_HZ,
-        rise["jump_to_hz"] - rise["jump_from_hz"] - MIN_RISING_JUMP_HZ)
-    add("rise: jump_from (Hz)", rise["jump_from_hz"], BELOW_F1 * f1, BELOW_F1 * f1 - rise["jump_from_hz"])
-    add("rise: |lock/F1 - 1|", abs(rise["lock_f0_hz"] / f1 - 1), LOCK_TOLERANCE,
-        LOCK_TOLERANCE - abs(rise["lock_f0_hz"] / f1 - 1))
-    add("rise: lock_duration (s)", rise["lock_duration_s"], MIN_LOCK_S, rise["lock_duration_s"] - MIN_LOCK_S)
-    f1_fall = fall["f1_hz"]
-    add("fall: |lock/F1 - 1|", abs(fall["lock_f0_hz"] / f1_fall - 1), LOCK_TOLERANCE,
-        LOCK_TOLERANCE - abs(fall["lock_f0_hz"] / f1_fall - 1))
-    add("fall: release f_tilde (Hz)", fall["release_f_tilde_hz"], BELOW_F1 * f1_fall,
-        BELOW_F1 * f1_fall - fall["release_f_tilde_hz"])
-    add("fall: jump_from - jump_to (Hz)", fall["jump_from_hz"] - fall["jump_to_hz"], 0.0,
-        fall["jump_from_hz"] - fall["jump_to_hz"])
-    add("phi_u (Hz)", rise["phi_hz"], 0.0, rise["phi_hz"])
-    add("phi_d - phi_u (Hz)", fall["phi_hz"] - rise["phi_hz"], 0.0, fall["phi_hz"] - rise["phi_hz"])
+    def at_most(name, value, limit):
+        checks.append(Check(name, float(value), float(limit), float(limit) - float(value)))
+
+    # a missing number (no jump, no lock) is NaN, and so is its margin: the check fails
+    f1 = rise["f1_hz"]
+    at_least("rise: n_jumps", rise["n_jumps"], 1)
+    at_least("rise: jump_to - jump_from (Hz)", rise["jump_to_hz"] - rise["jump_from_hz"], MIN_RISING_JUMP_HZ)
+    at_most("rise: jump_from (Hz)", rise["jump_from_hz"], BELOW_F1 * f1)
+    at_most("rise: |lock/F1 - 1|", abs(rise["lock_f0_hz"] / f1 - 1), LOCK_TOLERANCE)
+    at_least("rise: lock_duration (s)", rise["lock_duration_s"], MIN_LOCK_S)
+    f1 = fall["f1_hz"]
+    at_most("fall: |lock/F1 - 1|", abs(fall["lock_f0_hz"] / f1 - 1), LOCK_TOLERANCE)
+    at_most("fall: release f_tilde (Hz)", fall["release_f_tilde_hz"], BELOW_F1 * f1)
+    at_least("fall: jump_from - jump_to (Hz)", fall["jump_from_hz"] - fall["jump_to_hz"], 0.0)
+    at_least("phi_u (Hz)", rise["phi_hz"], 0.0)
+    at_least("phi_d - phi_u (Hz)", fall["phi_hz"] - rise["phi_hz"], 0.0)
     for name in ("oe_rise_nofb", "oe_fall_nofb"):
         dev, n_unvoiced = no_feedback_deviation(glides[name][1])
-        add(f"{name}: max |f0/f_tilde - 1|", dev, NO_FEEDBACK_TOLERANCE, NO_FEEDBACK_TOLERANCE - dev)
-        add(f"{name}: unvoiced frames", n_unvoiced, 0, 0.5 - n_unvoiced)
-        add(f"{name}: n_jumps", glides[name][2]["n_jumps"], 0, 0.5 - glides[name][2]["n_jumps"])
+        at_most(f"{name}: max |f0/f_tilde - 1|", dev, NO_FEEDBACK_TOLERANCE)
+        at_most(f"{name}: unvoiced frames", n_unvoiced, 0)
+        at_most(f"{name}: n_jumps", glides[name][2]["n_jumps"], 0)
     fraction = sim_cfg["jumps"]["sustain_fraction"]
     for name, (res, _, _) in glides.items():
-        ratio = sustain_ratio(res, sim_cfg)
-        add(f"{name}: least amplitude / target", ratio, fraction, ratio - fraction)
-    return [c if np.isfinite(c.value) else Check(c.name, nan, c.limit, nan) for c in checks]
+        at_least(f"{name}: least amplitude / target", sustain_ratio(res, sim_cfg), fraction)
+    return checks
