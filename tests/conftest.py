@@ -14,8 +14,9 @@ import yaml
 
 PROJECT = Path(__file__).resolve().parents[1]
 
-#: What a temporary copy of the workflow contains (the package is installed, not copied).
-WORKFLOW_PARTS = ("Snakefile", "config", "workflow")
+#: What a temporary copy of the workflow contains: the copy runs its own package sources
+#: (``src`` on PYTHONPATH), as a checkout does, and finds its workflow profile (``profiles``).
+WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src")
 
 
 @pytest.fixture(scope="session")
@@ -42,12 +43,13 @@ class WorkflowCopy:
 
     def __init__(self, root: Path):
         self.root = root
-        self.env = None  # the environment of snakemake runs (None: inherit)
         root.mkdir(parents=True, exist_ok=True)
+        # the environment of snakemake runs: the copy's own package first on the path
+        self.env = {**os.environ, "PYTHONPATH": str(root / "src")}
         for part in WORKFLOW_PARTS:
             src = PROJECT / part
             if src.is_dir():
-                shutil.copytree(src, root / part, ignore=shutil.ignore_patterns("__pycache__"))
+                shutil.copytree(src, root / part, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
             else:
                 shutil.copy2(src, root / part)
         for folder in ("stimuli", "recordings", "results", "logs"):
@@ -70,14 +72,9 @@ class WorkflowCopy:
         lines = ["\t".join(cols)] + ["\t".join(str(r.get(c, "")) for c in cols) for r in rows]
         (self.root / "config" / "subjects.tsv").write_text("\n".join(lines) + "\n")
 
-    def copy_package(self) -> Path:
-        """Run the copy against its own copy of the package (``src/modallock`` on PYTHONPATH).
-
-        For tests that edit package code: the installed package is never touched.
-        """
-        shutil.copytree(PROJECT / "src" / "modallock", self.root / "src" / "modallock",
-                        ignore=shutil.ignore_patterns("__pycache__"))
-        self.env = {**os.environ, "PYTHONPATH": str(self.root / "src")}
+    @property
+    def package(self) -> Path:
+        """The copy's own package sources (edit them freely: the project's are untouched)."""
         return self.root / "src" / "modallock"
 
     def run(self, *args: str, check: bool = True, cores: int = 2, timeout: float = 900) -> subprocess.CompletedProcess:

@@ -17,7 +17,7 @@ def stage1(workflow_copy):
 
 def test_a_change_to_package_code_reruns_the_rules_that_call_it(stage1):
     wf = stage1
-    package = wf.copy_package()
+    package = wf.package
     wf.run("stage_stimuli")
     assert wf.planned_jobs("stage_stimuli") == {}
     source = package / "trials.py"
@@ -32,7 +32,7 @@ def test_a_change_to_package_code_reruns_the_rules_that_call_it(stage1):
 def test_slurm_profile_parses_and_plans_the_same_jobs(stage1):
     wf = stage1
     local = wf.planned_jobs("stage_stimuli")
-    slurm = wf.planned_jobs("stage_stimuli", "--workflow-profile", "workflow/profiles/slurm")
+    slurm = wf.planned_jobs("stage_stimuli", "--workflow-profile", "profiles/slurm")
     assert local and slurm == local
 
 

@@ -37,7 +37,7 @@ def recording_files(wildcards):
 rule analyse_subject:
     input:
         recording=recording_files,
-        code=package_sources("analysis", "dr", "stimuli", "design"),
+        code=script_code("analyse_subject.py"),
     output:
         f0="results/f0/{subject}.csv",
         glides="results/glides/{subject}.csv",
@@ -62,7 +62,7 @@ rule glide_figure:
     input:
         f0="results/f0/{subject}.csv",
         glides="results/glides/{subject}.csv",
-        code=package_sources("analysis", "dr"),
+        code=script_code("analyse_figure.py"),
     output:
         report("results/figures/glides/{subject}.png", category="2. Subjects", subcategory="{subject}",
                caption="../report/subject_glides.rst"),
@@ -81,7 +81,7 @@ rule analysis_aggregate:
     input:
         glides=expand("results/glides/{subject}.csv", subject=ANALYSIS_SUBJECTS),
         subjects=expand("results/subjects/{subject}.csv", subject=ANALYSIS_SUBJECTS),
-        code=package_sources("analysis"),
+        code=script_code("analyse_aggregate.py"),
     output:
         glides="results/glides/all.csv",
         subjects=report("results/subjects.csv", category="2. Subjects", subcategory="all subjects",

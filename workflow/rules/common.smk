@@ -1,10 +1,12 @@
 # Shared by every stage: the subjects sheet, subject discovery, the targets of `all`,
 # and the package sources each rule depends on (so a change to the package code that
-# a rule calls reruns that rule; Snakemake alone only watches the script file).
+# a rule's script imports reruns that rule; Snakemake alone only watches the script file).
 import os
 from pathlib import Path
 
 import modallock
+from snakemake.logging import logger
+from modallock.codeinputs import import_closure
 from modallock.sheets import read_subjects
 
 # Jobs run in parallel, one per core: each job's numpy/scipy should use one thread (idle
@@ -28,22 +30,19 @@ TRIAL_LIST_SUBJECTS = list(SUBJECTS.index)
 # Every stage appends the files it makes for the default target.
 ALL_TARGETS = []
 
-_PACKAGE_DIR = Path(modallock.__file__).resolve().parent
+# The package sources of this checkout (not of wherever modallock happens to be installed).
+SRC_DIR = Path(workflow.basedir, "src")
+if Path(modallock.__file__).resolve().parent != (SRC_DIR / "modallock").resolve():
+    logger.warning(
+        f"modallock is imported from {Path(modallock.__file__).parent}, not from this workflow's "
+        f"{SRC_DIR / 'modallock'}: jobs run that copy's code. Install from this checkout: "
+        f"python3 -m pip install -e {workflow.basedir}"
+    )
 
 
-def package_sources(*modules):
-    """Source files of package modules (``"stimuli"``, ``"simulator"`` = whole subpackage).
-
-    Listed as a rule's ``code`` input so that editing them reruns the rule.
-    """
-    files = []
-    for name in modules:
-        path = _PACKAGE_DIR.joinpath(*name.split("."))
-        if path.is_dir():
-            files.extend(sorted(str(p) for p in path.rglob("*.py")))
-        else:
-            files.append(str(path.with_suffix(".py")))
-    return files
+def script_code(script):
+    """A rule's ``code`` input: the package modules its script imports, transitively."""
+    return list(import_closure(str(Path(workflow.basedir, "workflow", "scripts", script)), str(SRC_DIR)))
 
 
 def subject_seed_of(subject):

@@ -10,7 +10,7 @@ rule paper_comparison:
         lme="results/stats/lme.csv",
         ttests="results/stats/ttests.csv",
         montecarlo="results/montecarlo/dr_jump.csv",
-        code=package_sources("paper", "report_tables"),
+        code=script_code("report_tables.py"),
     output:
         table1=report("results/report/table1_vs_paper.csv", category=STATS_REPORT, caption="../report/table1_vs_paper.rst"),
         table2=report("results/report/table2_vs_paper.csv", category=STATS_REPORT, caption="../report/table2_vs_paper.rst"),
@@ -31,7 +31,7 @@ rule report_figures:
         sketch_rise=f"results/simulation/glides/{config['report']['locking_sketch']['rise']}.csv",
         sketch_fall=f"results/simulation/glides/{config['report']['locking_sketch']['fall']}.csv",
         jumps="results/simulation/jumps.csv",
-        code=package_sources("report_figures", "paper"),
+        code=script_code("report_figures.py"),
     output:
         dr_by_condition=report("results/figures/report/dr_by_condition.png", category=STATS_REPORT,
                                caption="../report/dr_by_condition.rst"),
@@ -57,7 +57,7 @@ _PRODUCTS = list(ALL_TARGETS)
 rule provenance:
     input:
         _PRODUCTS,
-        code=package_sources("provenance"),
+        code=script_code("provenance.py"),
     output:
         report("results/provenance.json", category="0. Provenance", caption="../report/provenance.rst"),
     params:

@@ -5,7 +5,6 @@
 SIM = config["simulator"]
 SIM_GLIDES = list(SIM["glides"])
 SIM_DIR = "results/simulation"
-SIM_CODE = package_sources("simulator")
 
 ALL_TARGETS.extend(
     [f"{SIM_DIR}/jumps.csv", f"{SIM_DIR}/predicted_dr.csv"]
@@ -15,7 +14,7 @@ ALL_TARGETS.extend(
 
 rule simulation_calibrate:
     input:
-        code=SIM_CODE,
+        code=script_code("simulate_calibration.py"),
     output:
         table=f"{SIM_DIR}/calibration.csv",
     params:
@@ -29,7 +28,7 @@ rule simulation_calibrate:
 rule simulate_glide:
     input:
         calibration=rules.simulation_calibrate.output.table,
-        code=SIM_CODE,
+        code=script_code("simulate_glide.py"),
     output:
         wav=f"{SIM_DIR}/glides/{{glide}}.wav",
         trajectory=f"{SIM_DIR}/glides/{{glide}}.csv",
@@ -49,7 +48,7 @@ rule simulate_glide:
 rule simulate_predicted:
     input:
         calibration=rules.simulation_calibrate.output.table,
-        code=SIM_CODE,
+        code=script_code("simulate_predicted.py"),
     output:
         trajectory=f"{SIM_DIR}/predicted/{{vowel}}.csv",
         figures=directory(f"{SIM_DIR}/predicted/{{vowel}}_figures"),
@@ -67,7 +66,7 @@ rule simulate_predicted:
 rule simulation_jumps:
     input:
         trajectories=expand(f"{SIM_DIR}/glides/{{glide}}.csv", glide=SIM_GLIDES),
-        code=SIM_CODE,
+        code=script_code("simulate_jumps.py"),
     output:
         table=report(f"{SIM_DIR}/jumps.csv", category="5. Simulation", caption="../report/jumps.rst"),
     params:
@@ -81,7 +80,7 @@ rule simulation_jumps:
 rule simulation_predicted_dr:
     input:
         trajectories=expand(f"{SIM_DIR}/predicted/{{vowel}}.csv", vowel=SIM["predicted_vowels"]),
-        code=SIM_CODE + package_sources("dr"),
+        code=script_code("simulate_predicted_dr.py"),
     output:
         table=f"{SIM_DIR}/predicted_dr.csv",
     params:

@@ -16,7 +16,7 @@ STATS_REPORT = "3. Statistics"
 rule stats_table1:
     input:
         glides=GLIDES_CSV,
-        code=package_sources("stats"),
+        code=script_code("stats_table1.py"),
     output:
         csv="results/stats/table1.csv",
         md="results/stats/table1.md",
@@ -31,7 +31,7 @@ rule stats_table1:
 rule stats_ttests:
     input:
         glides=GLIDES_CSV,
-        code=package_sources("stats"),
+        code=script_code("stats_ttests.py"),
     output:
         report("results/stats/ttests.csv", category=STATS_REPORT, caption="../report/ttests.rst"),
     params:
@@ -45,7 +45,7 @@ rule stats_ttests:
 rule stats_lme:
     input:
         glides=GLIDES_CSV,
-        code=package_sources("stats"),
+        code=script_code("stats_lme.py"),
     output:
         lme="results/stats/lme.csv",
         selection=report("results/stats/model_selection.csv", category=STATS_REPORT,
@@ -61,7 +61,7 @@ rule stats_lme:
 
 rule montecarlo_dr:
     input:
-        code=package_sources("stats.montecarlo", "stats.stage"),
+        code=script_code("montecarlo_dr.py"),
     output:
         "results/montecarlo/dr_jump.csv",
     params:
@@ -75,7 +75,7 @@ rule montecarlo_dr:
 rule montecarlo_sweep:
     input:
         main="results/montecarlo/dr_jump.csv",
-        code=package_sources("stats.montecarlo", "stats.stage"),
+        code=script_code("montecarlo_sweep.py"),
     output:
         csv="results/montecarlo/dr_sweep.csv",
         png=report("results/montecarlo/dr_sweep.png", category="4. Monte Carlo", caption="../report/dr_sweep.rst"),

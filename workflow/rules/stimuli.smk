@@ -5,7 +5,7 @@
 
 rule stimuli:
     input:
-        code=package_sources("stimuli", "design"),
+        code=script_code("make_stimuli.py"),
     output:
         manifest="stimuli/manifest.csv",
         wavs=expand("stimuli/glides/glide_{direction}_{speed}.wav", direction=["fall", "rise"], speed=["fast", "slow"])
@@ -20,7 +20,7 @@ rule stimuli:
 
 rule trial_list:
     input:
-        code=package_sources("trials", "design"),
+        code=script_code("make_trial_list.py"),
     output:
         "stimuli/trial_lists/{subject}.csv",
     params:
@@ -37,7 +37,7 @@ rule session_playback:
     input:
         manifest="stimuli/manifest.csv",
         trial_list="stimuli/trial_lists/{subject}.csv",
-        code=package_sources("session"),
+        code=script_code("make_session.py"),
     output:
         wav="stimuli/sessions/{subject}.wav",
         schedule="stimuli/sessions/{subject}.csv",
@@ -54,7 +54,7 @@ rule stimuli_figures:
     input:
         manifest="stimuli/manifest.csv",
         trial_lists=expand("stimuli/trial_lists/{subject}.csv", subject=TRIAL_LIST_SUBJECTS),
-        code=package_sources("stimuli_figures", "trials"),
+        code=script_code("stimuli_figures.py"),
     output:
         glides=report("results/figures/stimuli/reference_glides.png", category="1. Stimuli",
                       caption="../report/reference_glides.rst"),

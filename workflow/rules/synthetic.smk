@@ -12,7 +12,7 @@ SYNTHETIC_FILES = ("session.wav", "trials.csv", "truth.csv", "truth_trials.csv",
 rule synthesize_subject:
     input:
         trial_list="stimuli/trial_lists/{subject}.csv",
-        code=package_sources("synthetic", "session", "stimuli", "dr", "design"),
+        code=script_code("synthesize_subject.py"),
     output:
         session=f"{SYNTHETIC_DIR}/{{subject}}/session.wav",
         trials=f"{SYNTHETIC_DIR}/{{subject}}/trials.csv",

@@ -1,6 +1,6 @@
 # Run the same workflow on a SLURM cluster:
 #   pip install snakemake-executor-plugin-slurm
-#   snakemake --workflow-profile workflow/profiles/slurm
+#   snakemake --workflow-profile profiles/slurm
 # Adjust slurm_partition / slurm_account below to your cluster.
 executor: slurm
 jobs: 50
