@@ -6,6 +6,11 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 
 configfile: "config/config.yaml"
+# keys written twice, schema (keys named), relations between values: before any job
+from modallock.config import check_config, check_config_files
+
+check_config_files(workflow.configfiles)
+check_config(config, f"{workflow.basedir}/config/schema.yaml")
 validate(config, "config/schema.yaml")
 
 report: "workflow/report/workflow.rst"

@@ -8,6 +8,10 @@
 # virtual subjects of the synthetic cohort): see config/subjects.tsv.
 subjects_sheet: config/subjects.tsv
 
+# The researcher's own exclusions of glides after listening or inspection (tab-separated
+# subject, trial, reason; docs/recordings.md, "Exclusions"). Applied in the aggregate.
+exclusions_sheet: config/exclusions.tsv
+
 # Base of every seed: a subject's seed is derived from it and the subject id unless
 # subjects.tsv gives one (project choice; makes every random draw reproducible).
 seed: 20120101
@@ -87,6 +91,45 @@ recordings:
   channel: 0
   # Lowest sample rate accepted for a recording.
   min_sample_rate_hz: 16000
+  # Alignment (docs/recordings.md, "Alignment"; project choices, the paper's onsets came
+  # from its own session timing): true = trials.csv is a copy of the session schedule
+  # (onsets in playback time) and the offset and clock drift of each session.wav are
+  # estimated and applied (results/alignment/); false = glide_onset_s is used as written.
+  align: false
+  # Channel (0-based) holding a loopback of the playback, cross-correlated with
+  # stimuli/sessions/{subject}.wav; null = estimate the offset from the voice.
+  sync_channel: null
+  alignment:
+    # Offsets searched (s, either sign) and the coarse step (s; spectrogram hop and
+    # voice-activity frame).
+    max_offset_s: 120.0
+    hop_s: 0.01
+    # Loopback: spectrogram bins up to max_hz; the coarse template is the playback from
+    # template_lead_s before the first scheduled onset, template_s long (short enough
+    # that a drift of a few hundred ppm stays within a hop); each glide is then looked
+    # for within search_s of its predicted place.
+    max_hz: 4000.0
+    template_lead_s: 4.0
+    template_s: 60.0
+    search_s: 0.05
+    # Glides off the fitted offset + drift line by more than this (s): ambiguous.
+    max_residual_s: 0.002
+    # Voice: frames within voice_level_db of the loud (99th percentile) frames are voice;
+    # the voice starts voice_lag_s after the onset (the synthetic cohort's mean onset
+    # lag, synthetic.voice.onset_lag_s); each trial's voice onset is looked for within
+    # voice_search_s of its predicted place; a drift is fitted only over schedules
+    # spanning voice_min_span_s (reaction times of tens of ms swamp it over less); the
+    # typical trial (median absolute deviation) may be voice_max_residual_s off.
+    voice_level_db: 25.0
+    voice_lag_s: 0.12
+    voice_search_s: 0.6
+    voice_min_span_s: 300.0
+    voice_max_residual_s: 0.1
+    # Confidence = 1 - second / best peak of the coarse correlation, the second at least
+    # exclusion_s from the best; below min_confidence the estimate is ambiguous and the
+    # subject stops.
+    exclusion_s: 1.0
+    min_confidence: 0.1
 
 # >>> synthetic config
 # The synthetic cohort (issue 3): virtual subjects who imitate the reference glides,
@@ -306,6 +349,20 @@ analysis:
     min_voiced_frames: 20
     # "most of their productions": disqualified above this fraction of failed glides.
     max_failed_fraction: 0.5
+  schedule_check:
+    # Each trial's audio against its schedule row (project choices, docs/recordings.md):
+    # the voice (frames of frame_s within level_db of the trial's loudest, looked for
+    # from lead_s before glide_onset_s) must start within voice_onset_s of the onset (s;
+    # the synthetic voices start 0.04-0.25 s late); the measured f0 must not run the
+    # other way (correlation with the reference <= -direction_correlation); the voiced
+    # stretch must last closer to its own speed's glide than to the other's. A subject
+    # with more than max_disagreeing_fraction of the judged trials disagreeing stops.
+    lead_s: 1.0
+    frame_s: 0.02
+    level_db: 25.0
+    voice_onset_s: [-0.3, 0.8]
+    direction_correlation: 0.5
+    max_disagreeing_fraction: 0.25
   figures:
     # Per-subject glide figure (project choice): panels per row and resolution.
     columns: 10

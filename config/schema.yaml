@@ -4,7 +4,8 @@ description: >
   key stops the run with a message naming it.
 type: object
 additionalProperties: false
-required: [subjects_sheet, seed, stimuli, trials, session, recordings]
+required: [subjects_sheet, exclusions_sheet, seed, stimuli, trials, session, recordings, synthetic, analysis,
+           stats, montecarlo, simulator, report]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -13,6 +14,7 @@ $defs:
 
 properties:
   subjects_sheet: {type: string}
+  exclusions_sheet: {type: string}
   seed: {type: integer, minimum: 0}
 
   stimuli:
@@ -96,11 +98,34 @@ properties:
   recordings:
     type: object
     additionalProperties: false
-    required: [dir, channel, min_sample_rate_hz]
+    required: [dir, channel, min_sample_rate_hz, align, sync_channel, alignment]
     properties:
       dir: {type: string}
       channel: {type: integer, minimum: 0}
       min_sample_rate_hz: {type: integer, minimum: 8000}
+      align: {type: boolean}
+      sync_channel: {type: [integer, "null"], minimum: 0}
+      alignment:
+        type: object
+        additionalProperties: false
+        required: [max_offset_s, hop_s, max_hz, template_lead_s, template_s, search_s, max_residual_s,
+                   voice_level_db, voice_lag_s, voice_search_s, voice_min_span_s, voice_max_residual_s,
+                   exclusion_s, min_confidence]
+        properties:
+          max_offset_s: {type: number, exclusiveMinimum: 0, maximum: 36000}
+          hop_s: {type: number, minimum: 0.001, maximum: 0.1}
+          max_hz: {type: number, minimum: 500, maximum: 48000}
+          template_lead_s: {type: number, minimum: 0, maximum: 60}
+          template_s: {type: number, minimum: 5, maximum: 3600}
+          search_s: {type: number, exclusiveMinimum: 0, maximum: 5}
+          max_residual_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          voice_level_db: {type: number, exclusiveMinimum: 0, maximum: 80}
+          voice_lag_s: {type: number, minimum: 0, maximum: 2}
+          voice_search_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+          voice_min_span_s: {type: number, minimum: 0}
+          voice_max_residual_s: {type: number, exclusiveMinimum: 0, maximum: 5}
+          exclusion_s: {type: number, exclusiveMinimum: 0, maximum: 60}
+          min_confidence: {type: number, minimum: 0, maximum: 1}
 
   # Sections of the later stages; each stage's owner defines its keys here.
   # >>> synthetic schema
@@ -225,7 +250,7 @@ properties:
   analysis:
     type: object
     additionalProperties: false
-    required: [synthetic_recordings_dir, window, pitch, dr, exclusion, qualification, figures]
+    required: [synthetic_recordings_dir, window, pitch, dr, exclusion, qualification, schedule_check, figures]
     properties:
       synthetic_recordings_dir: {type: string}
       window:
@@ -299,6 +324,17 @@ properties:
             items: {type: number, minimum: 0, maximum: 1}
           min_voiced_frames: {type: integer, minimum: 1}
           max_failed_fraction: {type: number, minimum: 0, maximum: 1}
+      schedule_check:
+        type: object
+        additionalProperties: false
+        required: [lead_s, frame_s, level_db, voice_onset_s, direction_correlation, max_disagreeing_fraction]
+        properties:
+          lead_s: {type: number, minimum: 0, maximum: 10}
+          frame_s: {type: number, minimum: 0.001, maximum: 0.2}
+          level_db: {type: number, exclusiveMinimum: 0, maximum: 80}
+          voice_onset_s: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: -10, maximum: 10}}
+          direction_correlation: {type: number, minimum: 0, maximum: 1}
+          max_disagreeing_fraction: {type: number, minimum: 0, maximum: 1}
       figures:
         type: object
         additionalProperties: false

@@ -1,8 +1,10 @@
-"""Loading and validating ``config/config.yaml`` outside Snakemake (tests, notebooks).
+"""Loading and validating ``config/config.yaml`` (the workflow, tests, notebooks).
 
-Inside the workflow the Snakefile validates the same file with
-``snakemake.utils.validate`` against the same schema; this module gives the package
-and the tests one way to get an identical, validated dictionary.
+Three checks, each naming the key: the file itself (a key written twice is an error,
+not "the last one wins"), the JSON schema (types, ranges, required sections), and the
+relations between values that a schema cannot state (:func:`check_relations`). The
+Snakefile calls :func:`check_config_files` and :func:`check_config` when the workflow
+starts, so a bad value stops the run before any job.
 """
 
 from __future__ import annotations
@@ -19,6 +21,115 @@ SCHEMA = PROJECT_ROOT / "config" / "schema.yaml"
 
 class ConfigError(ValueError):
     """A configuration value is missing, mistyped or out of range."""
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """A YAML loader that refuses a key written twice in one mapping."""
+
+
+def _mapping(loader: _StrictLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    seen: dict = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise ConfigError(
+                f"{loader.name}: key {key!r} is written twice (lines {seen[key] + 1} and "
+                f"{key_node.start_mark.line + 1}); YAML would silently keep the last one: delete one of them"
+            )
+        seen[key] = key_node.start_mark.line
+    return loader.construct_mapping(node, deep=deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+
+
+def read_yaml_strict(path: str | Path) -> Any:
+    """Parse a YAML file, refusing duplicate keys (:class:`ConfigError` naming key and lines)."""
+    path = Path(path)
+    with open(path, encoding="utf-8") as fh:
+        loader = _StrictLoader(fh)
+        loader.name = str(path)
+        try:
+            return loader.get_single_data()
+        finally:
+            loader.dispose()
+
+
+def check_config_files(paths) -> None:
+    """Refuse a key written twice in any of the config files (the workflow's ``configfile``\s)."""
+    for path in paths:
+        try:
+            read_yaml_strict(path)
+        except yaml.YAMLError as exc:
+            raise ConfigError(f"config file {path} is not valid YAML: {exc}") from None
+
+
+def _get(config: dict, dotted: str):
+    node = config
+    for part in dotted.split("."):
+        node = node[part]
+    return node
+
+
+def check_relations(config: dict[str, Any]) -> None:
+    """Relations between values that the schema cannot check; raise :class:`ConfigError` naming the keys.
+
+    Checked: pitch floors below ceilings; the DR's critical frequencies f_A..f_B
+    (``f_low * gamma^k``, k = 1..4; paper, "Quantification of the jumping pattern") inside
+    the reference glides' range and inside the analysis pitch range; the fast glide
+    shorter than the slow one; ordered quantiles and ranges; the loopback channel not
+    the analysed one.
+    """
+    problems: list[str] = []
+
+    def need(ok: bool, text: str) -> None:
+        if not ok:
+            problems.append(text)
+
+    glide = config["stimuli"]["glide"]
+    f_low, f_high = float(glide["f_low_hz"]), float(glide["f_high_hz"])
+    need(f_low < f_high, f"stimuli.glide.f_low_hz ({f_low:g}) must be below stimuli.glide.f_high_hz ({f_high:g})")
+    need(float(glide["duration_s"]["fast"]) < float(glide["duration_s"]["slow"]),
+         "stimuli.glide.duration_s.fast must be shorter than stimuli.glide.duration_s.slow")
+    rec = config["recordings"]
+    if rec.get("sync_channel") is not None:
+        need(rec["sync_channel"] != rec["channel"],
+             f"recordings.sync_channel ({rec['sync_channel']}) is the analysed recordings.channel; name the loopback "
+             f"channel of the playback, or null")
+    analysis = config.get("analysis")
+    if analysis:
+        pitch = analysis["pitch"]
+        floor, ceiling = float(pitch["pitch_floor_hz"]), float(pitch["pitch_ceiling_hz"])
+        need(floor < ceiling, f"analysis.pitch.pitch_floor_hz ({floor:g}) must be below "
+                              f"analysis.pitch.pitch_ceiling_hz ({ceiling:g})")
+        wide = {**pitch, **analysis["qualification"]["pitch"]}
+        need(float(wide["pitch_floor_hz"]) < float(wide["pitch_ceiling_hz"]),
+             f"analysis.qualification.pitch: pitch_floor_hz ({float(wide['pitch_floor_hz']):g}) must be below "
+             f"pitch_ceiling_hz ({float(wide['pitch_ceiling_hz']):g})")
+        gamma = float(analysis["dr"]["gamma"])
+        f_a_low, f_b_high = f_low * gamma, f_low * gamma**4
+        need(f_b_high <= f_high + 1e-9,
+             f"analysis.dr.gamma ({gamma:g}): f_B = f_low_hz * gamma^4 = {f_b_high:.1f} Hz lies above the glides' "
+             f"stimuli.glide.f_high_hz ({f_high:g}); no glide could be full (the paper: gamma = 2^(1/5), "
+             f"f_A..f_B = 229.7..348.2 Hz inside 200..400 Hz)")
+        need(floor <= f_a_low and f_b_high <= ceiling,
+             f"analysis.pitch: the range {floor:g}..{ceiling:g} Hz must contain f_A..f_B = {f_a_low:.1f}.."
+             f"{f_b_high:.1f} Hz (analysis.dr.gamma, stimuli.glide.f_low_hz), else no glide can be full")
+        q = analysis["qualification"]["range_quantiles"]
+        need(q[0] < q[1], f"analysis.qualification.range_quantiles {list(q)} must be increasing (low, high)")
+        onset = analysis["schedule_check"]["voice_onset_s"]
+        need(onset[0] < onset[1], f"analysis.schedule_check.voice_onset_s {list(onset)} must be increasing")
+    if problems:
+        raise ConfigError(
+            f"inconsistent configuration ({len(problems)} problem(s)); fix these keys in the config file:\n"
+            + "\n".join(f"  {p}" for p in problems)
+        )
+
+
+def check_config(config: dict[str, Any], schema_path: str | Path = SCHEMA) -> None:
+    """Schema (keys named) then relations: what the workflow runs when it starts."""
+    validate_config(config, schema_path)
+    check_relations(config)
 
 
 def validate_config(config: dict[str, Any], schema_path: str | Path = SCHEMA) -> None:
@@ -40,6 +151,13 @@ def validate_config(config: dict[str, Any], schema_path: str | Path = SCHEMA) ->
         lines = []
         for err in errors:
             key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
+            if err.validator == "required":
+                missing = [k for k in err.validator_value if k not in err.instance]
+                where = f"section {key}" if key != "<top level>" else "the config file"
+                for k in missing:
+                    lines.append(f"  {key + '.' if key != '<top level>' else ''}{k}: missing from {where} (deleted?); "
+                                 f"restore it from the project's config/config.yaml")
+                continue
             lines.append(f"  {key}: {err.message}")
         raise ConfigError(
             f"invalid configuration ({len(errors)} problem(s)); fix these keys in the config file:\n"
@@ -64,7 +182,7 @@ def load_config(path: str | Path = DEFAULT_CONFIG, validate: bool = True) -> dic
     """
     path = Path(path)
     try:
-        config = yaml.safe_load(path.read_text())
+        config = read_yaml_strict(path)
     except FileNotFoundError as exc:
         raise ConfigError(f"config file {path} does not exist") from exc
     except yaml.YAMLError as exc:
@@ -72,5 +190,5 @@ def load_config(path: str | Path = DEFAULT_CONFIG, validate: bool = True) -> dic
     if not isinstance(config, dict):
         raise ConfigError(f"config file {path} must hold a mapping of keys to values")
     if validate:
-        validate_config(config)
+        check_config(config)
     return config

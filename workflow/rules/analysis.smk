@@ -1,42 +1,75 @@
 # Stage analysis -- from each subject's recording to one row per glide with its
 # Duration Ratio (paper, "Quantification of the jumping pattern" and "Data analysis").
-# Subjects: every folder of recordings/ holding a trials.csv + the synthetic cohort.
-# One job per subject (validation, Praat pitch of all its glides, DR, qualification,
-# TextGrid), one figure job per subject, one aggregate job over all subjects.
+# Subjects: every folder of recordings/ holding a trials.csv (or ses-*/trials.csv) + the
+# synthetic cohort. One job per subject (validation, Praat pitch of all its glides, DR,
+# qualification, TextGrid), one figure job per subject, one aggregate job over all
+# subjects (which applies the researcher's exclusions sheet); with recordings.align, one
+# alignment job per real subject before its analysis.
+# The parse-time helpers are in modallock.analysis.layout (light: no Praat, no numba).
 import re
 
-from modallock.analysis.recordings import discover_subjects, merge_subjects
+from modallock.analysis.layout import (
+    content_digest,
+    discover_subjects,
+    layout_notes,
+    merge_subjects,
+    recording_inputs,
+)
 
-RECORDED_SUBJECTS = discover_subjects(config["recordings"]["dir"])
+RECORDINGS_DIR = config["recordings"]["dir"]
+SYNTHETIC_RECORDINGS_DIR = config["analysis"]["synthetic_recordings_dir"]
+RECORDED_SUBJECTS = discover_subjects(RECORDINGS_DIR)
+for _note in layout_notes(RECORDINGS_DIR):
+    logger.warning(_note)
 ANALYSIS_SUBJECTS = merge_subjects(
     RECORDED_SUBJECTS,
     SYNTHETIC_SUBJECTS if "synthetic" in STAGES else [],
-    config["recordings"]["dir"],
-    config["analysis"]["synthetic_recordings_dir"],
+    RECORDINGS_DIR,
+    SYNTHETIC_RECORDINGS_DIR,
 )
 # Only these ids match {subject} in the rules below (keeps all.csv / summary.csv apart).
 ANALYSIS_SUBJECT_RE = "|".join(re.escape(s) for s in ANALYSIS_SUBJECTS) or "(?!)"
+RECORDED_SUBJECT_RE = "|".join(re.escape(s) for s in RECORDED_SUBJECTS) or "(?!)"
 ANALYSIS_CONFIG = {k: v for k, v in config["analysis"].items() if k != "figures"}
+ALIGN = bool(config["recordings"]["align"])
+# Digests of the recordings' content are remembered here (by size, time stamps, inode).
+DIGEST_CACHE = ".snakemake/modallock/recording_digests.json"
+FOLDER = {s: str(Path(RECORDINGS_DIR, s)) for s in RECORDED_SUBJECTS}
+FOLDER.update({s: str(Path(SYNTHETIC_RECORDINGS_DIR, s)) for s in ANALYSIS_SUBJECTS if s not in FOLDER})
+# Every file a real subject's analysis reads (the synthetic ones are made by a rule).
+RECORDING_FILES = {s: recording_inputs(FOLDER[s]) for s in RECORDED_SUBJECTS}
+RECORDING_FILES.update({s: [f"{FOLDER[s]}/trials.csv", f"{FOLDER[s]}/session.wav"]
+                        for s in ANALYSIS_SUBJECTS if s not in RECORDING_FILES})
 
 
-def recording_folder(subject):
-    if subject in RECORDED_SUBJECTS:
-        return Path(config["recordings"]["dir"], subject)
-    return Path(config["analysis"]["synthetic_recordings_dir"], subject)
-
-
-def recording_files(wildcards):
-    """trials.csv and the WAVs of a subject's folder (real: every WAV found in it)."""
-    folder = recording_folder(wildcards.subject)
-    if wildcards.subject in RECORDED_SUBJECTS:
-        wavs = sorted(str(p) for p in folder.rglob("*") if p.suffix.lower() == ".wav")
-        return [str(folder / "trials.csv")] + wavs
-    return [str(folder / "trials.csv"), str(folder / "session.wav")]
+rule align_recording:
+    input:
+        recording=lambda w: RECORDING_FILES[w.subject],
+        playback=lambda w: ([f"stimuli/sessions/{w.subject}.wav"] if w.subject in PLAYBACK_SUBJECTS
+                            and config["recordings"]["sync_channel"] is not None else []),
+        code=script_code("align_recording.py"),
+    output:
+        estimates="results/alignment/{subject}.csv",
+        trials="results/alignment/{subject}_trials.csv",
+    wildcard_constraints:
+        subject=RECORDED_SUBJECT_RE,
+    params:
+        folder=lambda w: FOLDER[w.subject],
+        content=lambda w: content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE),
+        recordings=config["recordings"],
+        stimuli=config["stimuli"],
+        analysis=ANALYSIS_CONFIG,
+    log:
+        "logs/analysis/align_{subject}.log",
+    script:
+        "../scripts/align_recording.py"
 
 
 rule analyse_subject:
     input:
-        recording=recording_files,
+        recording=lambda w: RECORDING_FILES[w.subject],
+        aligned=lambda w: ([f"results/alignment/{w.subject}_trials.csv"] if ALIGN and w.subject in RECORDED_SUBJECTS
+                           else []),
         code=script_code("analyse_subject.py"),
     output:
         f0="results/f0/{subject}.csv",
@@ -47,9 +80,12 @@ rule analyse_subject:
     wildcard_constraints:
         subject=ANALYSIS_SUBJECT_RE,
     params:
-        folder=lambda w: str(recording_folder(w.subject)),
+        folder=lambda w: FOLDER[w.subject],
         source=lambda w: "real" if w.subject in RECORDED_SUBJECTS else "synthetic",
-        recordings=config["recordings"],
+        # the content of every file read: a replaced recording reruns, whatever its time stamp
+        content=lambda w: (content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE)
+                           if w.subject in RECORDED_SUBJECTS else {}),
+        recordings={k: v for k, v in config["recordings"].items() if k not in ("align", "sync_channel")},
         stimuli=config["stimuli"],
         analysis=ANALYSIS_CONFIG,
     log:
@@ -62,7 +98,7 @@ rule glide_figure:
     input:
         f0="results/f0/{subject}.csv",
         glides="results/glides/{subject}.csv",
-        code=script_code("analyse_figure.py"),
+        code=script_code("glide_figure.py"),
     output:
         report("results/figures/glides/{subject}.png", category="2. Subjects", subcategory="{subject}",
                caption="../report/subject_glides.rst"),
@@ -74,30 +110,35 @@ rule glide_figure:
     log:
         "logs/analysis/figure_{subject}.log",
     script:
-        "../scripts/analyse_figure.py"
+        "../scripts/glide_figure.py"
 
 
 rule analysis_aggregate:
     input:
         glides=expand("results/glides/{subject}.csv", subject=ANALYSIS_SUBJECTS),
         subjects=expand("results/subjects/{subject}.csv", subject=ANALYSIS_SUBJECTS),
-        code=script_code("analyse_aggregate.py"),
+        exclusions=config["exclusions_sheet"],
+        code=script_code("analysis_aggregate.py"),
     output:
         glides="results/glides/all.csv",
         subjects=report("results/subjects.csv", category="2. Subjects", subcategory="all subjects",
                         caption="../report/subjects.rst"),
         summary=report("results/glides/summary.csv", category="2. Subjects", subcategory="all subjects",
                        caption="../report/glide_summary.rst"),
+    params:
+        # the sheet's content: an edit reruns this job (and the statistics), whatever its time stamp
+        exclusions=lambda w: content_digest([config["exclusions_sheet"]]),
     log:
         "logs/analysis/aggregate.log",
     script:
-        "../scripts/analyse_aggregate.py"
+        "../scripts/analysis_aggregate.py"
 
 
 ANALYSIS_TARGETS = (
     ["results/glides/all.csv", "results/subjects.csv", "results/glides/summary.csv"]
     + expand("results/textgrids/{subject}.TextGrid", subject=ANALYSIS_SUBJECTS)
     + expand("results/figures/glides/{subject}.png", subject=ANALYSIS_SUBJECTS)
+    + (expand("results/alignment/{subject}.csv", subject=RECORDED_SUBJECTS) if ALIGN else [])
 )
 ALL_TARGETS.extend(ANALYSIS_TARGETS)
 

@@ -1,13 +1,30 @@
 """The glide analysis chain (paper, "Data analysis"): recordings -> f0 (Praat cc) ->
-chopped glides -> fullness, Duration Ratio, exclusions -> subject qualification."""
+chopped glides -> fullness, Duration Ratio, exclusions -> subject qualification.
 
-from .glides import FAILURES, GLIDE_COLUMNS, failure_pattern, measure_glides, qualify, summarise
-from .pitch import extract_f0, pitch_track
-from .recordings import Recording, RecordingError, discover_subjects, load_recording, merge_subjects, read_trials
-from .subject import aggregate, analyse_subject
+Modules: :mod:`.layout` (where recordings are, which files are read; light, imported when
+the workflow is parsed), :mod:`.recordings` (validation), :mod:`.alignment`,
+:mod:`.pitch`, :mod:`.glides`, :mod:`.schedule`, :mod:`.exclusions`, :mod:`.subject`,
+:mod:`.textgrid`, :mod:`.figures`, and :mod:`.stage` (the rules' file-to-file steps).
 
-__all__ = [
-    "FAILURES", "GLIDE_COLUMNS", "Recording", "RecordingError", "aggregate", "analyse_subject",
-    "discover_subjects", "extract_f0", "failure_pattern", "load_recording", "measure_glides", "merge_subjects",
-    "pitch_track", "qualify", "read_trials", "summarise",
-]
+Importing this package imports nothing else (parsing the workflow must not load Praat
+or numba); the names below are loaded on first use.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+_NAMES = {
+    "FAILURES": "glides", "GLIDE_COLUMNS": "glides", "failure_pattern": "glides", "measure_glides": "glides",
+    "qualify": "glides", "summarise": "glides", "extract_f0": "pitch", "pitch_track": "pitch",
+    "Recording": "recordings", "load_recording": "recordings", "read_trials": "recordings",
+    "RecordingError": "layout", "discover_subjects": "layout", "merge_subjects": "layout",
+    "aggregate": "subject", "analyse_subject": "subject",
+}
+__all__ = sorted(_NAMES)
+
+
+def __getattr__(name: str):
+    if name in _NAMES:
+        return getattr(importlib.import_module(f".{_NAMES[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -33,11 +33,11 @@ from .. import dr as drmod
 from ..design import CONDITIONS
 from ..stimuli import GlideSpec
 
-GLIDE_COLUMNS = ("subject", "trial", "vowel", "direction", "speed", "full", "excluded", "exclusion_reason",
+GLIDE_COLUMNS = ("subject", "session", "trial", "vowel", "direction", "speed", "full", "excluded", "exclusion_reason",
                  "qualified", "included", "t_A", "t_B", "t_a", "t_b", "dr")
 DIAGNOSTIC_COLUMNS = ("subject", "trial", "n_frames", "n_voiced", "n_octave_error_frames", "peak",
                       "clipped_fraction", "rms_dbfs", "wide_n_voiced", "octave_offset", "reference_correlation",
-                      "range_octaves", "failure")
+                      "range_octaves", "failure", "voice_onset_s", "voice_duration_s", "schedule_flag")
 FAILURES = ("silent", "static", "octave", "narrow")
 #: The paper's words for each failure pattern (subjects.csv reasons).
 FAILURE_TEXT = {
@@ -46,7 +46,7 @@ FAILURE_TEXT = {
     "static": "glide pattern missing (static or undulating pitch)",
     "narrow": "range of the glide limited to less than a quarter of the octave",
 }
-EXCLUSION_REASONS = ("silent", "not_full", "failed_pattern", "clipped", "no_dr")
+EXCLUSION_REASONS = ("silent", "not_full", "failed_pattern", "clipped", "no_dr", "manual")
 SUBJECT_COLUMNS = ("subject", "source", "n_glides", "n_failed", "failed_fraction") + tuple(
     f"n_{f}" for f in FAILURES) + ("qualified", "reason")
 
@@ -159,7 +159,7 @@ def measure_glides(subject: str, trials: pd.DataFrame, f0: pd.DataFrame, wide_f0
             reasons.append("clipped")
         if not np.isfinite(res.dr):
             reasons.append("no_dr")
-        rows.append({"subject": subject, "trial": tr.trial, "vowel": tr.vowel, "direction": tr.direction,
+        rows.append({"subject": subject, "session": getattr(tr, "session", ""), "trial": tr.trial, "vowel": tr.vowel, "direction": tr.direction,
                      "speed": tr.speed, "full": bool(full), "excluded": bool(reasons),
                      "exclusion_reason": reasons[0] if reasons else "", "qualified": pd.NA, "included": pd.NA,
                      "t_A": res.t_A, "t_B": res.t_B, "t_a": res.t_a, "t_b": res.t_b, "dr": res.dr})
@@ -223,7 +223,7 @@ def summarise(glides: pd.DataFrame) -> pd.DataFrame:
     def counts(g: pd.DataFrame) -> dict:
         row = {"recorded": len(g), "full": int(g["full"].sum()), "excluded": int(g["excluded"].sum())}
         for r in EXCLUSION_REASONS:
-            row[f"excluded_{r}"] = int((g["exclusion_reason"] == r).sum())
+            row[f"excluded_{r}"] = int(g["exclusion_reason"].str.split(":").str[0].eq(r).sum())
         row["included"] = int(g["included"].astype(bool).sum())
         return row
 

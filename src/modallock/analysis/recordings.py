@@ -22,85 +22,42 @@ import pandas as pd
 import soundfile as sf
 
 from ..design import LEVELS
-from ..sheets import SUBJECT_ID, check_columns
+from ..sheets import check_columns
 from ..stimuli import GlideSpec
+from .layout import (  # noqa: F401 (re-exported: the contract's names live in one place)
+    RESERVED_IDS,
+    SESSION_FILE,
+    TRIALS_FILE,
+    RecordingError,
+    discover_subjects,
+    inside,
+    merge_subjects,
+    session_folders,
+)
 
-TRIALS_FILE = "trials.csv"
-SESSION_FILE = "session.wav"
 REQUIRED_COLUMNS = ("trial", "vowel", "direction", "speed", "glide_onset_s")
 OPTIONAL_COLUMNS = ("file",)
-#: Ids that name aggregate files or rows (results/glides/all.csv, summary rows).
-RESERVED_IDS = ("all", "summary", "qualified", "diagnostics")
-
-
-class RecordingError(ValueError):
-    """A recording or its trials.csv breaks the recordings contract (message: file and fix)."""
-
-
-def discover_subjects(recordings_dir: str | Path) -> list[str]:
-    """Subject ids = the folders of ``recordings_dir`` that hold a ``trials.csv``.
-
-    Parameters
-    ----------
-    recordings_dir : path
-        ``config['recordings']['dir']``; a missing folder means no real subjects.
-
-    Returns
-    -------
-    list of str
-        Sorted folder names.
-
-    Raises
-    ------
-    RecordingError
-        A folder name that cannot be a subject id.
-    """
-    root = Path(recordings_dir)
-    if not root.is_dir():
-        return []
-    subjects = []
-    for trials in sorted(root.glob(f"*/{TRIALS_FILE}")):
-        name = trials.parent.name
-        if not SUBJECT_ID.match(name):
-            raise RecordingError(
-                f"{trials.parent}: folder name {name!r} is not a valid subject id; rename the folder "
-                f"using letters, digits, '_' and '-' only (it names the result files)"
-            )
-        if name.lower() in RESERVED_IDS:
-            raise RecordingError(
-                f"{trials.parent}: {name!r} cannot be a subject id (it names aggregate results: "
-                f"{', '.join(RESERVED_IDS)}); rename the folder"
-            )
-        subjects.append(name)
-    return subjects
-
-
-def merge_subjects(real: list[str], synthetic: list[str], recordings_dir: str | Path,
-                   synthetic_dir: str | Path) -> list[str]:
-    """Real + synthetic subject ids; an id in both is an error naming both folders."""
-    both = sorted(set(real) & set(synthetic))
-    if both:
-        clashes = "; ".join(f"{Path(recordings_dir, s)} and {Path(synthetic_dir, s)}" for s in both)
-        raise RecordingError(
-            f"subject id(s) {', '.join(both)} exist both as real recordings and in the synthetic "
-            f"cohort ({clashes}); rename the folder under {recordings_dir} or remove the virtual "
-            f"subject from the subjects sheet"
-        )
-    return sorted(real) + [s for s in synthetic if s not in real]
+#: What libsndfile may report for an accepted recording: WAV-family containers (and FLAC)
+#: holding linear PCM of at least 16 bits or floating-point samples.
+ACCEPTED_FORMATS = ("WAV", "WAVEX", "RF64", "W64", "FLAC")
+ACCEPTED_SUBTYPES = ("PCM_16", "PCM_24", "PCM_32", "FLOAT", "DOUBLE")
+#: Samples per block when a whole file is scanned (non-finite samples, alignment).
+BLOCK_FRAMES = 1 << 18
 
 
 @dataclass
 class Recording:
-    """A validated recording of one subject.
+    """A validated recording of one subject (one or several sessions).
 
     Attributes
     ----------
     subject : str
     folder : Path
     trials : pandas.DataFrame
-        ``trial, vowel, direction, speed, glide_onset_s, file`` (``file`` = path of the
-        WAV holding the trial), plus ``window_start_s, window_end_s`` (s in that file)
-        and ``total_s`` (the reference glide's length).
+        ``session, trial, vowel, direction, speed, glide_onset_s, file`` (``session`` =
+        ``''`` or the ``ses-*`` folder; ``file`` = path of the WAV holding the trial),
+        plus ``window_start_s, window_end_s`` (s in that file) and ``total_s`` (the
+        reference glide's length).
     sample_rate_hz : dict
         WAV path -> sample rate.
     n_frames : dict
@@ -115,9 +72,30 @@ class Recording:
     channel: int = 0
 
     def read_audio(self, path: str | Path) -> tuple[np.ndarray, int]:
-        """The analysed channel of one WAV as float64 in [-1, 1] and its sample rate."""
-        data, fs = sf.read(str(path), dtype="float64", always_2d=True)
-        return data[:, self.channel], int(fs)
+        """The analysed channel of one whole WAV (float64, full scale 1) and its sample rate."""
+        with sf.SoundFile(str(path)) as fh:
+            return self.read_span(fh, 0, fh.frames), int(fh.samplerate)
+
+    def read_span(self, fh: sf.SoundFile, start: int, stop: int) -> np.ndarray:
+        """Samples ``start:stop`` of the analysed channel of an open file (float64).
+
+        Only that stretch of that channel is kept in memory: a long multichannel session
+        costs what its glide windows cost, not its full size.
+        """
+        start = max(0, int(start))
+        stop = min(fh.frames, int(stop))
+        if stop <= start:
+            return np.zeros(0)
+        fh.seek(start)
+        out = np.empty(stop - start)
+        pos = 0
+        while pos < out.size:
+            block = fh.read(min(BLOCK_FRAMES, out.size - pos), dtype="float64", always_2d=True)
+            if not len(block):
+                break
+            out[pos:pos + len(block)] = block[:, self.channel]
+            pos += len(block)
+        return out[:pos]
 
 
 def read_trials(path: str | Path) -> pd.DataFrame:
@@ -179,15 +157,44 @@ def read_trials(path: str | Path) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _check_finite(path: Path, channel: int) -> None:
+    """Refuse NaN or infinite samples (only floating-point files can hold them)."""
+    with sf.SoundFile(str(path)) as fh:
+        fs = fh.samplerate
+        pos = 0
+        for block in fh.blocks(blocksize=BLOCK_FRAMES, dtype="float32", always_2d=True):
+            bad = ~np.isfinite(block)
+            if bad.any():
+                rows, cols = np.nonzero(bad)
+                n = int(bad.sum())
+                raise RecordingError(
+                    f"{path}: {n}{'+' if n == BLOCK_FRAMES else ''} sample(s) are not numbers (NaN or "
+                    f"infinite), the first at {(pos + rows[0]) / fs:.3f} s (channel {cols[0]}); the export is "
+                    f"damaged: re-export the recording (16/24-bit PCM avoids this)"
+                )
+            pos += len(block)
+
+
 def _wav_info(path: Path, recordings_cfg: dict) -> tuple[int, int]:
     if not path.is_file():
-        raise RecordingError(f"{path} does not exist; put the recording there (see README, 'Recordings')")
+        raise RecordingError(f"{path} does not exist; put the recording there (see docs/recordings.md)")
     try:
         info = sf.info(str(path))
     except Exception as exc:  # soundfile raises LibsndfileError / RuntimeError
         raise RecordingError(
             f"{path} cannot be read as audio ({exc}); re-export it as a WAV file (PCM or float)"
         ) from None
+    if info.format not in ACCEPTED_FORMATS:
+        raise RecordingError(
+            f"{path} is {info.format_info} audio, not a WAV file (libsndfile reads its content, whatever "
+            f"the name); lossy formats change the pitch detail the analysis measures: export the original "
+            f"recording as WAV, 16/24-bit PCM or float"
+        )
+    if info.subtype not in ACCEPTED_SUBTYPES:
+        raise RecordingError(
+            f"{path} holds {info.subtype_info} samples; below 16-bit PCM (or compressed) the quantisation "
+            f"noise changes the measured f0: export the recording as 16/24-bit PCM or float WAV"
+        )
     if info.frames == 0:
         raise RecordingError(f"{path} holds no audio samples; re-export the recording")
     if info.samplerate < int(recordings_cfg["min_sample_rate_hz"]):
@@ -209,24 +216,90 @@ def _wav_info(path: Path, recordings_cfg: dict) -> tuple[int, int]:
             fh.read(16)
     except Exception as exc:
         raise RecordingError(f"{path} is damaged ({exc}); re-export the recording") from None
+    if info.subtype in ("FLOAT", "DOUBLE"):
+        _check_finite(path, channel)
     return int(info.samplerate), int(info.frames)
 
 
+def _session_trials(folder: Path, session: str) -> pd.DataFrame:
+    """One session's trials.csv with ``file`` resolved inside the session folder."""
+    trials_path = folder / TRIALS_FILE
+    trials = read_trials(trials_path)
+    if "file" in trials:
+        paths = []
+        for i, name in enumerate(trials["file"], start=1):
+            path = inside(folder, name)
+            if path is None:
+                raise RecordingError(
+                    f"{trials_path}, row {i} (line {i + 1}): file {name!r} is not inside {folder}; name the "
+                    f"WAV by its path relative to the folder of trials.csv (copy it into the folder: the "
+                    f"workflow then sees when it changes)"
+                )
+            paths.append(str(path))
+        trials["file"] = paths
+    else:
+        trials["file"] = str(folder / SESSION_FILE)
+    trials.insert(0, "session", session)
+    trials["schedule"] = str(trials_path)
+    trials["row"] = np.arange(1, len(trials) + 1)
+    return trials
+
+
+def check_schedule(trials: pd.DataFrame) -> None:
+    """Refuse onsets that do not increase with the trial number, and overlapping glides, per file.
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        ``trial, file, glide_onset_s, total_s, schedule, row``.
+
+    Raises
+    ------
+    RecordingError
+        Naming the file and both rows: the same audio would be counted twice, or two
+        trials' rows were swapped.
+    """
+    for _, rows in trials.groupby("file", sort=False):
+        prev = None
+        for row in rows.sort_values("trial", kind="stable").itertuples(index=False):
+            if prev is not None:
+                where = (f"{row.schedule}, row {row.row} (trial {row.trial}) and row {prev.row} "
+                         f"(trial {prev.trial})")
+                if row.glide_onset_s <= prev.glide_onset_s:
+                    raise RecordingError(
+                        f"{where}: glide_onset_s {row.glide_onset_s:.3f} s is not after {prev.glide_onset_s:.3f} s "
+                        f"in {row.file}; onsets must increase with the trial number (a duplicated onset counts "
+                        f"the same audio twice, swapped onsets put a glide in the wrong condition): correct "
+                        f"the onsets from the session schedule stimuli/sessions/<subject>.csv"
+                    )
+                if row.glide_onset_s < prev.glide_onset_s + prev.total_s:
+                    raise RecordingError(
+                        f"{where}: the glide {row.glide_onset_s:.3f}-{row.glide_onset_s + row.total_s:.3f} s "
+                        f"overlaps the previous one ({prev.glide_onset_s:.3f}-"
+                        f"{prev.glide_onset_s + prev.total_s:.3f} s) in {row.file}; correct glide_onset_s"
+                    )
+            prev = row
+
+
 def load_recording(subject: str, folder: str | Path, recordings_cfg: dict, stimuli_cfg: dict,
-                   window_cfg: dict) -> Recording:
+                   window_cfg: dict, aligned_onsets: dict | None = None) -> Recording:
     """Validate a subject's folder and compute each trial's glide window.
 
     Parameters
     ----------
     subject : str
     folder : path
-        ``recordings/{subject}`` or ``results/synthetic/recordings/{subject}``.
+        ``recordings/{subject}`` or ``results/synthetic/recordings/{subject}``; either a
+        recording folder or one ``ses-*`` folder per session.
     recordings_cfg : dict
         ``config['recordings']`` (``channel``, ``min_sample_rate_hz``).
     stimuli_cfg : dict
         ``config['stimuli']`` (the reference glides' timing).
     window_cfg : dict
         ``config['analysis']['window']`` (``margin_before_s``, ``margin_after_s``).
+    aligned_onsets : dict, optional
+        Trial -> glide onset (s in its file) estimated by the alignment
+        (:mod:`modallock.analysis.alignment`); replaces trials.csv's ``glide_onset_s``.
 
     Returns
     -------
@@ -235,18 +308,24 @@ def load_recording(subject: str, folder: str | Path, recordings_cfg: dict, stimu
     Raises
     ------
     RecordingError
-        Unreadable or empty WAV, low sample rate, missing channel, malformed
-        trials.csv, a glide window that runs past the end of its audio.
+        Unreadable, lossy, 8-bit or empty audio, NaN samples, low sample rate, missing
+        channel, malformed trials.csv, a ``file`` outside the folder, a trial number used
+        in two sessions, onsets out of order or overlapping, a glide window that runs
+        past the end of its audio.
     """
     folder = Path(folder)
-    trials_path = folder / TRIALS_FILE
-    if not trials_path.is_file():
-        raise RecordingError(f"{trials_path} does not exist; every recording folder needs a trials.csv")
-    trials = read_trials(trials_path)
-    if "file" in trials:
-        trials["file"] = [str(folder / f) for f in trials["file"]]
-    else:
-        trials["file"] = str(folder / SESSION_FILE)
+    parts = [_session_trials(ses, name) for name, ses in session_folders(folder)]
+    trials = pd.concat(parts, ignore_index=True)
+    dup = trials[trials.duplicated("trial", keep=False)]
+    if len(dup):
+        first = dup.groupby("trial", sort=False).head(2).iloc[:2]
+        a, b = first.iloc[0], first.iloc[1]
+        raise RecordingError(
+            f"trial {a.trial} is in {a.schedule} (row {a.row}) and in {b.schedule} (row {b.row}); number the "
+            f"trials of a subject once across all sessions (as in the subject's trial list)"
+        )
+    if aligned_onsets is not None:
+        trials["glide_onset_s"] = [float(aligned_onsets[t]) for t in trials["trial"]]
     rec = Recording(subject=subject, folder=folder, trials=trials, channel=int(recordings_cfg["channel"]))
     for wav in dict.fromkeys(trials["file"]):
         rec.sample_rate_hz[wav], rec.n_frames[wav] = _wav_info(Path(wav), recordings_cfg)
@@ -254,13 +333,14 @@ def load_recording(subject: str, folder: str | Path, recordings_cfg: dict, stimu
     after = float(window_cfg["margin_after_s"])
     total = [GlideSpec.from_config(stimuli_cfg, d, s).total_s for d, s in zip(trials["direction"], trials["speed"])]
     trials["total_s"] = total
+    check_schedule(trials)
     starts, ends = [], []
-    for i, row in enumerate(trials.itertuples(index=False), start=1):
+    for row in trials.itertuples(index=False):
         length_s = rec.n_frames[row.file] / rec.sample_rate_hz[row.file]
         end = row.glide_onset_s + row.total_s
         if end > length_s + 1e-9:
             raise RecordingError(
-                f"{trials_path}, row {i} (trial {row.trial}): the glide window "
+                f"{row.schedule}, row {row.row} (trial {row.trial}): the glide window "
                 f"{row.glide_onset_s:.3f}-{end:.3f} s runs past the end of {row.file} "
                 f"({length_s:.3f} s); correct glide_onset_s or supply the complete recording"
             )
@@ -268,4 +348,5 @@ def load_recording(subject: str, folder: str | Path, recordings_cfg: dict, stimu
         ends.append(min(length_s, end + after))
     trials["window_start_s"] = starts
     trials["window_end_s"] = ends
+    rec.trials = trials
     return rec

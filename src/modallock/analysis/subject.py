@@ -7,14 +7,16 @@ from pathlib import Path
 
 import pandas as pd
 
+from .exclusions import apply_exclusions
 from .glides import GLIDE_COLUMNS, SUBJECT_COLUMNS, measure_glides, qualify, summarise
 from .pitch import extract_f0
 from .recordings import load_recording
+from .schedule import check_subject_schedule, schedule_flags
 from .textgrid import glide_textgrid
 
 
 def analyse_subject(subject: str, folder: str | Path, source: str, recordings_cfg: dict, stimuli_cfg: dict,
-                    analysis_cfg: dict, log=None) -> dict:
+                    analysis_cfg: dict, log=None, aligned_onsets: dict | None = None) -> dict:
     """Validate, extract f0, measure every glide and qualify one subject.
 
     Parameters
@@ -33,16 +35,26 @@ def analyse_subject(subject: str, folder: str | Path, source: str, recordings_cf
         ``f0`` (trial, time_s, f0_hz, voiced), ``glides`` (one row per trial),
         ``diagnostics``, ``subject`` (one-row DataFrame), ``textgrid`` (str).
     """
-    rec = load_recording(subject, folder, recordings_cfg, stimuli_cfg, analysis_cfg["window"])
+    rec = load_recording(subject, folder, recordings_cfg, stimuli_cfg, analysis_cfg["window"], aligned_onsets)
     if log:
         log.info("%s: %d trials in %d file(s) validated", subject, len(rec.trials), len(rec.n_frames))
     clip = float(analysis_cfg["exclusion"]["clip_level"])
     # both tracks from one read of the audio: the analysis track and the wide-range one
     # on which the failure patterns are measured
     wide_cfg = {**analysis_cfg["pitch"], **analysis_cfg["qualification"]["pitch"]}
-    tracks, audio = extract_f0(rec, {"f0": analysis_cfg["pitch"], "wide": wide_cfg}, clip, log=log)
+    check_cfg = analysis_cfg["schedule_check"]
+    tracks, audio = extract_f0(rec, {"f0": analysis_cfg["pitch"], "wide": wide_cfg}, clip, log=log,
+                               voice_cfg=check_cfg)
     f0, wide = tracks["f0"], tracks["wide"]
     glides, diagnostics = measure_glides(subject, rec.trials, f0, wide, audio, stimuli_cfg, analysis_cfg)
+    flags = schedule_flags(rec.trials, audio, diagnostics, stimuli_cfg, check_cfg,
+                           int(analysis_cfg["qualification"]["min_voiced_frames"]))
+    for col in ("voice_onset_s", "voice_duration_s", "schedule_flag"):
+        diagnostics[col] = flags[col].to_numpy()
+    if log and (flags["schedule_flag"] != "").any():
+        log.warning("%s: trials that disagree with their schedule row:\n%s", subject,
+                    flags[flags["schedule_flag"] != ""].to_string(index=False))
+    check_subject_schedule(subject, rec.trials, flags, check_cfg)
     glides, row = qualify(subject, source, glides, diagnostics, analysis_cfg["qualification"])
     if log:
         log.info("%s: %d frames voiced of %d; %d full, %d excluded; %s", subject, int(f0["voiced"].sum()),
@@ -62,8 +74,12 @@ def write_table(table: pd.DataFrame, path: str | Path) -> None:
     table.to_csv(path, index=False, float_format="%.6f")
 
 
-def aggregate(glide_paths: list, subject_paths: list) -> dict:
+def aggregate(glide_paths: list, subject_paths: list, exclusions_path: str | Path | None = None) -> dict:
     """``all.csv``, ``subjects.csv`` and ``summary.csv`` from the per-subject files.
+
+    The researcher's exclusions (``exclusions_path``, :mod:`~modallock.analysis.exclusions`)
+    are applied here, not per subject: editing that sheet reruns only this step and the
+    statistics.
 
     Returns
     -------
@@ -73,6 +89,9 @@ def aggregate(glide_paths: list, subject_paths: list) -> dict:
     glides = pd.concat([pd.DataFrame(columns=list(GLIDE_COLUMNS))]
                        + [pd.read_csv(p, keep_default_na=True) for p in glide_paths], ignore_index=True)
     glides["exclusion_reason"] = glides["exclusion_reason"].fillna("")
+    glides["session"] = glides["session"].fillna("")
+    if exclusions_path is not None:
+        glides = apply_exclusions(glides, exclusions_path)
     subjects = pd.concat([pd.DataFrame(columns=list(SUBJECT_COLUMNS))] + [pd.read_csv(p) for p in subject_paths],
                          ignore_index=True)
     return {"glides": glides, "subjects": subjects, "summary": summarise(glides)}

@@ -1,0 +1,310 @@
+"""Aligning a recording with its schedule: offset and clock drift (``recordings.align``).
+
+A recording rarely starts with the playback. When ``trials.csv`` is a copy of the
+session schedule (``stimuli/sessions/{subject}.csv``: onsets in playback time), the
+time of a scheduled instant ``t`` in the recording is modelled as
+
+    t_rec = offset_s + (1 + drift_ppm * 1e-6) * t
+
+(the recorder's clock runs ``drift_ppm`` fast against the player's). Two estimates,
+per recording file (``config['recordings']['alignment']``):
+
+``loopback``
+    the recording has a channel with the playback itself (``recordings.sync_channel``):
+    a coarse lag from the correlation of log-spectrograms of that channel and of
+    ``stimuli/sessions/{subject}.wav`` (the first ``template_s`` of the scheduled part;
+    robust to the drift within it), then each reference glide is found to the sample by
+    cross-correlating its waveform near its predicted place, and ``offset_s, drift_ppm``
+    are the least-squares line through the glides' times.
+``voice``
+    no loopback: the lag that best fits the voiced stretches of the analysed channel to
+    the scheduled glide windows (each starting ``voice_lag_s`` after its onset), then each
+    trial's voice onset near its predicted place; the offset is the median of the
+    per-trial lags and the drift their Theil-Sen slope when the schedule spans at least
+    ``voice_min_span_s`` (over a shorter span reaction times of tens of ms swamp any
+    clock drift: the drift is then 0).
+
+``confidence`` is ``1 - second / best`` of the coarse correlation's peaks (the second
+at least ``exclusion_s`` from the best): a schedule repeats itself trial after trial,
+so a lag one trial off scores almost as well when the data are poor. Below
+``min_confidence``, or when the glides' residuals from the line exceed
+``max_residual_s``, the estimate is ambiguous and the subject stops with a message.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import soundfile as sf
+from scipy import signal, stats
+
+from ..stimuli import GlideSpec
+from .layout import RecordingError, session_folders
+from .recordings import SESSION_FILE, TRIALS_FILE, Recording, _wav_info, read_trials
+
+ESTIMATE_COLUMNS = ("subject", "file", "offset_s", "drift_ppm", "confidence", "method")
+TRIAL_COLUMNS = ("session", "trial", "vowel", "direction", "speed", "glide_onset_s", "scheduled_onset_s", "file")
+
+
+def _resample(x: np.ndarray, fs_in: int, fs_out: int) -> np.ndarray:
+    if fs_in == fs_out:
+        return x.astype(np.float64)
+    ratio = Fraction(int(fs_out), int(fs_in)).limit_denominator(10000)
+    return signal.resample_poly(x.astype(np.float64), ratio.numerator, ratio.denominator)
+
+
+def log_spectrogram(x: np.ndarray, fs: int, hop_s: float, max_hz: float) -> np.ndarray:
+    """Standardised log-magnitude spectrogram (bins up to ``max_hz``) x frames at ``hop_s``."""
+    hop = max(1, int(round(hop_s * fs)))
+    nper = 4 * hop
+    f, _, z = signal.stft(x, fs, nperseg=nper, noverlap=nper - hop, boundary=None, padded=False)
+    mag = np.log1p(np.abs(z[f <= max_hz]) / (np.std(x) + 1e-12) * 10)
+    mag -= mag.mean(axis=1, keepdims=True)
+    return mag
+
+
+def lag_scores(ref: np.ndarray, rec: np.ndarray) -> np.ndarray:
+    """Correlation of ``rec`` with ``ref`` at every lag ``k`` (``ref`` frame 0 at ``rec`` frame ``k``),
+    ``k`` from ``-(len(ref) - 1)`` to ``len(rec) - 1``, summed over rows (features)."""
+    ref = np.atleast_2d(ref)
+    rec = np.atleast_2d(rec)
+    n = ref.shape[1] + rec.shape[1] - 1
+    nfft = 1 << (n - 1).bit_length()
+    spec = np.fft.rfft(rec, nfft, axis=1) * np.conj(np.fft.rfft(ref, nfft, axis=1))
+    full = np.fft.irfft(spec.sum(axis=0), nfft)
+    # lags 0..len(rec)-1 then the negative ones
+    return np.concatenate([full[nfft - (ref.shape[1] - 1):], full[: rec.shape[1]]])
+
+
+def best_lag(scores: np.ndarray, lags: np.ndarray, exclusion: int) -> tuple[int, float]:
+    """Lag of the best score and ``1 - second / best`` (second peak at least ``exclusion`` away)."""
+    i = int(np.argmax(scores))
+    best = float(scores[i])
+    far = np.abs(lags - lags[i]) >= exclusion
+    second = float(np.max(scores[far])) if far.any() else 0.0
+    confidence = 1.0 - max(second, 0.0) / best if best > 0 else 0.0
+    return int(lags[i]), confidence
+
+
+def _coarse(ref_feat: np.ndarray, rec_feat: np.ndarray, ref_start: int, hop_s: float, max_offset_s: float,
+            exclusion_s: float) -> tuple[float, float]:
+    """Coarse offset (s; recording time of scheduled time 0) from two feature arrays."""
+    scores = lag_scores(ref_feat, rec_feat)
+    lags = np.arange(-(ref_feat.shape[-1] - 1), rec_feat.shape[-1])
+    offsets = (lags - ref_start) * hop_s
+    keep = np.abs(offsets) <= max_offset_s
+    if not keep.any():
+        return np.nan, 0.0
+    lag, confidence = best_lag(scores[keep], lags[keep], int(round(exclusion_s / hop_s)))
+    return (lag - ref_start) * hop_s, confidence
+
+
+def _fit_line(t_sched: np.ndarray, t_rec: np.ndarray) -> tuple[float, float, float]:
+    """Least-squares ``t_rec = offset + scale * t_sched``; returns offset, drift (ppm), max |residual| (s)."""
+    if len(t_sched) < 2 or np.ptp(t_sched) == 0:
+        offset = float(np.median(t_rec - t_sched))
+        return offset, 0.0, float(np.max(np.abs(t_rec - t_sched - offset))) if len(t_rec) else 0.0
+    scale, offset = np.polyfit(t_sched, t_rec, 1)
+    resid = t_rec - (offset + scale * t_sched)
+    return float(offset), float((scale - 1.0) * 1e6), float(np.max(np.abs(resid)))
+
+
+def loopback_estimate(loop: np.ndarray, fs: int, playback: np.ndarray, fs_play: int, trials: pd.DataFrame,
+                      stimuli_cfg: dict, align_cfg: dict) -> tuple[float, float, float, float]:
+    """Offset (s), drift (ppm), confidence and max residual (s) from a loopback channel.
+
+    Parameters
+    ----------
+    loop : numpy.ndarray
+        The recording's loopback channel (full scale 1).
+    fs : int
+        Its sample rate (Hz).
+    playback : numpy.ndarray
+        ``stimuli/sessions/{subject}.wav``.
+    fs_play : int
+    trials : pandas.DataFrame
+        ``trial, direction, speed, glide_onset_s`` (s of playback time).
+    stimuli_cfg, align_cfg : dict
+        ``config['stimuli']``, ``config['recordings']['alignment']``.
+    """
+    hop = float(align_cfg["hop_s"])
+    max_hz = float(align_cfg["max_hz"])
+    onsets = trials["glide_onset_s"].to_numpy(float)
+    totals = np.array([GlideSpec.from_config(stimuli_cfg, d, s).total_s
+                       for d, s in zip(trials["direction"], trials["speed"])])
+    first = max(0.0, onsets.min() - float(align_cfg["template_lead_s"]))
+    last = min(len(playback) / fs_play, first + float(align_cfg["template_s"]))
+    play = _resample(playback, fs_play, fs)
+    ref = play[int(first * fs): int(last * fs)]
+    ref_feat = log_spectrogram(ref, fs, hop, max_hz)
+    rec_feat = log_spectrogram(loop, fs, hop, max_hz)
+    coarse, confidence = _coarse(ref_feat, rec_feat, int(round(first / hop)), hop,
+                                 float(align_cfg["max_offset_s"]), float(align_cfg["exclusion_s"]))
+    if not np.isfinite(coarse):
+        return np.nan, np.nan, 0.0, np.inf
+    search = float(align_cfg["search_s"])
+    # a coarse drift guess as the glides are found in order keeps the search window small
+    offset, scale = coarse, 1.0
+    found_s, found_r = [], []
+    for onset, total in sorted(zip(onsets, totals)):
+        g0, g1 = int(round(onset * fs)), int(round((onset + total) * fs))
+        glide = play[g0:g1]
+        centre = offset + scale * onset
+        r0 = int(round((centre - search) * fs))
+        r1 = r0 + len(glide) + int(round(2 * search * fs))
+        if r0 < 0 or r1 > len(loop) or not len(glide):
+            continue
+        c = signal.correlate(loop[r0:r1], glide, mode="valid", method="fft")
+        k = int(np.argmax(c))
+        frac = 0.0
+        if 0 < k < len(c) - 1:
+            den = c[k - 1] - 2 * c[k] + c[k + 1]
+            frac = 0.5 * (c[k - 1] - c[k + 1]) / den if den != 0 else 0.0
+        found_s.append(onset)
+        found_r.append((r0 + k + frac) / fs)
+        if len(found_s) >= 2:
+            offset, drift, _ = _fit_line(np.array(found_s), np.array(found_r))
+            scale = 1.0 + drift * 1e-6
+    if len(found_s) < max(2, int(np.ceil(0.5 * len(onsets)))):
+        return coarse, 0.0, 0.0, np.inf
+    offset, drift, resid = _fit_line(np.array(found_s), np.array(found_r))
+    return offset, drift, confidence, resid
+
+
+def voice_estimate(x: np.ndarray, fs: int, trials: pd.DataFrame, stimuli_cfg: dict,
+                   align_cfg: dict) -> tuple[float, float, float, float]:
+    """Offset (s), drift (ppm), confidence and max residual (s) from the voice itself."""
+    hop = float(align_cfg["hop_s"])
+    n = max(1, int(round(hop * fs)))
+    k = len(x) // n
+    power = np.mean(x[: k * n].reshape(k, n) ** 2, axis=1)
+    level = 10 * np.log10(np.maximum(power, 1e-20))
+    voiced = (level >= np.percentile(level, 99) - float(align_cfg["voice_level_db"])).astype(float)
+    onsets = trials["glide_onset_s"].to_numpy(float)
+    totals = np.array([GlideSpec.from_config(stimuli_cfg, d, s).total_s
+                       for d, s in zip(trials["direction"], trials["speed"])])
+    lag = float(align_cfg["voice_lag_s"])
+    span = int(np.ceil((onsets.max() + totals.max()) / hop)) + 1
+    template = np.zeros(span)
+    for onset, total in zip(onsets, totals):
+        template[int(round((onset + lag) / hop)): int(round((onset + total) / hop))] = 1.0
+    coarse, confidence = _coarse(template - template.mean(), voiced - voiced.mean(), 0, hop,
+                                 float(align_cfg["max_offset_s"]), float(align_cfg["exclusion_s"]))
+    if not np.isfinite(coarse):
+        return np.nan, np.nan, 0.0, np.inf
+    search = float(align_cfg["voice_search_s"])
+    t_s, t_r = [], []
+    for onset in onsets:
+        centre = coarse + onset + lag
+        i0, i1 = int(round((centre - search) / hop)), int(round((centre + search) / hop))
+        if i0 < 0 or i1 > len(voiced):
+            continue
+        hits = np.flatnonzero(voiced[i0:i1])
+        if hits.size:
+            t_s.append(onset)
+            t_r.append((i0 + hits[0]) * hop - lag)
+    if len(t_s) < max(2, int(np.ceil(0.5 * len(onsets)))):
+        return coarse, 0.0, 0.0, np.inf
+    t_s, t_r = np.array(t_s), np.array(t_r)
+    if np.ptp(t_s) >= float(align_cfg["voice_min_span_s"]):
+        slope, intercept, _, _ = stats.theilslopes(t_r, t_s)
+        offset, drift = float(intercept), float((slope - 1.0) * 1e6)
+    else:
+        offset, drift = float(np.median(t_r - t_s)), 0.0
+    resid = t_r - (offset + (1 + drift * 1e-6) * t_s)
+    # reaction times scatter: the residual that matters is that of the typical trial
+    return offset, drift, confidence, float(np.median(np.abs(resid - np.median(resid))))
+
+
+def _read_channel(path: Path, channel: int) -> tuple[np.ndarray, int]:
+    rec = Recording(subject="", folder=path.parent, trials=pd.DataFrame(), channel=channel)
+    return rec.read_audio(path)
+
+
+def align_subject(subject: str, folder, playback_wav, recordings_cfg: dict, stimuli_cfg: dict,
+                  analysis_cfg: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Estimate the alignment of each of a subject's session recordings.
+
+    Parameters
+    ----------
+    subject : str
+    folder : path
+        ``recordings/{subject}`` (session.wav layout, one folder or ``ses-*`` folders).
+    playback_wav : path or None
+        ``stimuli/sessions/{subject}.wav``; needed with ``recordings.sync_channel``.
+    recordings_cfg, stimuli_cfg, analysis_cfg : dict
+        ``config['recordings']``, ``config['stimuli']``, ``config['analysis']``.
+
+    Returns
+    -------
+    estimates : pandas.DataFrame
+        :data:`ESTIMATE_COLUMNS`, one row per recording file.
+    trials : pandas.DataFrame
+        :data:`TRIAL_COLUMNS`: the shifted schedule (``glide_onset_s`` in the recording).
+
+    Raises
+    ------
+    RecordingError
+        A ``file`` column (alignment needs one session.wav per session), a missing
+        playback, or an ambiguous estimate (naming the file, the confidence and the fix).
+    """
+    align_cfg = recordings_cfg["alignment"]
+    sync = recordings_cfg["sync_channel"]
+    channel = int(recordings_cfg["channel"])
+    if sync is not None and (playback_wav is None or not Path(playback_wav).is_file()):
+        raise RecordingError(
+            f"{subject}: recordings.sync_channel is set but the playback stimuli/sessions/{subject}.wav is not "
+            f"there; list {subject} in the subjects sheet (a real subject) so that its playback is made, or set "
+            f"recordings.sync_channel: null to align on the voice"
+        )
+    play, fs_play = (sf.read(str(playback_wav), dtype="float64") if sync is not None else (None, None))
+    estimates, shifted = [], []
+    for session, ses in session_folders(folder):
+        trials = read_trials(ses / TRIALS_FILE)
+        if "file" in trials:
+            raise RecordingError(
+                f"{ses / TRIALS_FILE}: alignment (recordings.align: true) needs one {SESSION_FILE} per session "
+                f"with onsets from the session schedule; a 'file' column names per-trial files whose onsets are "
+                f"already local: set recordings.align: false"
+            )
+        wav = ses / SESSION_FILE
+        _wav_info(wav, {**recordings_cfg, "channel": max(channel, sync if sync is not None else 0)})
+        if sync is not None:
+            loop, fs = _read_channel(wav, int(sync))
+            offset, drift, confidence, resid = loopback_estimate(loop, fs, play, int(fs_play), trials, stimuli_cfg,
+                                                                 align_cfg)
+            method, limit = "loopback", float(align_cfg["max_residual_s"])
+        else:
+            x, fs = _read_channel(wav, channel)
+            offset, drift, confidence, resid = voice_estimate(x, fs, trials, stimuli_cfg, align_cfg)
+            method, limit = "voice", float(align_cfg["voice_max_residual_s"])
+        if not np.isfinite(offset) or confidence < float(align_cfg["min_confidence"]) or resid > limit:
+            raise RecordingError(
+                f"{wav}: the {method} alignment is ambiguous (confidence {confidence:.2f}, minimum "
+                f"{float(align_cfg['min_confidence']):.2f}; glides off the fitted line by up to {resid:.3f} s, "
+                f"limit {limit:.3f} s; best offset {offset:.3f} s). "
+                + ("Check that recordings.sync_channel is the loopback of the playback and that trials.csv is "
+                   "the session schedule; " if sync is not None else
+                   "The voice alone does not pin the offset down (few or irregular glides); record a loopback "
+                   "channel (recordings.sync_channel), or ")
+                + "correct glide_onset_s by hand and set recordings.align: false"
+            )
+        estimates.append({"subject": subject, "file": str(wav), "offset_s": offset, "drift_ppm": drift,
+                          "confidence": confidence, "method": method})
+        out = trials.copy()
+        out.insert(0, "session", session)
+        out["scheduled_onset_s"] = out["glide_onset_s"]
+        out["glide_onset_s"] = offset + (1 + drift * 1e-6) * out["scheduled_onset_s"]
+        out["file"] = str(wav)
+        shifted.append(out)
+    return (pd.DataFrame(estimates, columns=list(ESTIMATE_COLUMNS)),
+            pd.concat(shifted, ignore_index=True)[list(TRIAL_COLUMNS)])
+
+
+def read_aligned_onsets(path) -> dict:
+    """Trial -> aligned glide onset (s in its file) from ``results/alignment/{subject}_trials.csv``."""
+    table = pd.read_csv(path)
+    return dict(zip(table["trial"].astype(int), table["glide_onset_s"].astype(float)))
