@@ -56,7 +56,7 @@ def read_yaml_strict(path: str | Path) -> Any:
 
 
 def check_config_files(paths) -> None:
-    """Refuse a key written twice in any of the config files (the workflow's ``configfile``\s)."""
+    """Refuse a key written twice in any of the config files (those of the workflow's ``configfile``)."""
     for path in paths:
         try:
             read_yaml_strict(path)

@@ -24,6 +24,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from .analysis.layout import RESERVED_IDS
+
 REQUIRED_COLUMNS = ("subject_id", "n_blocks")
 OPTIONAL_COLUMNS = ("seed", "synthetic", "notes")
 SUBJECT_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]*$")
@@ -102,7 +104,26 @@ def read_subjects(path: str | Path) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise SheetError(f"subjects sheet {path} does not exist; create it (see README, 'Subjects')")
-    raw = pd.read_csv(path, sep="\t", dtype=str, keep_default_na=False, comment=None)
+    # pandas turns a row with one field too many into an index silently: count the fields first
+    lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
+    width = len(lines[0].split("\t")) if lines else 0
+    for n, line in enumerate(lines[1:], start=2):
+        if line.strip() and len(line.split("\t")) > width:
+            raise SheetError(
+                f"{path}, line {n}: {len(line.split(chr(9)))} tab-separated fields, the header has {width}; a tab "
+                f"inside a value (often in 'notes') splits it: replace that tab by a space"
+            )
+    try:
+        raw = pd.read_csv(path, sep="\t", dtype=str, keep_default_na=False, comment=None)
+    except pd.errors.ParserError as exc:
+        # pandas: "Expected 5 fields in line 3, saw 6" -- most often a tab typed inside notes
+        raise SheetError(
+            f"{path}: a row has more fields than the header ({exc}); the sheet is tab-separated, so a tab "
+            f"inside a value (often in 'notes') splits it: replace that tab by a space"
+        ) from None
+    except (pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise SheetError(f"{path} is not a readable tab-separated sheet ({exc}); write it as UTF-8 text with "
+                         f"the header subject_id, n_blocks, seed, synthetic, notes") from None
     raw.columns = [c.strip() for c in raw.columns]
     check_columns(path, list(raw.columns), REQUIRED_COLUMNS, OPTIONAL_COLUMNS,
                   "tab-separated subject_id, n_blocks, seed, synthetic, notes", "tab")
@@ -116,6 +137,16 @@ def read_subjects(path: str | Path) -> pd.DataFrame:
             raise SheetError(
                 f"{path}, row {i} (line {i + 1}): subject_id {sid!r} is not valid; use letters, "
                 f"digits, '_' and '-' only (it names folders)"
+            )
+        if sid.lower() in RESERVED_IDS:
+            raise SheetError(
+                f"{path}, row {i} (line {i + 1}): subject_id {sid!r} is reserved (it names aggregate results "
+                f"and targets: {', '.join(RESERVED_IDS)}); choose another id"
+            )
+        if sid.lower() in {k.lower() for k in seen} and sid not in seen:
+            raise SheetError(
+                f"{path}, row {i} (line {i + 1}): subject_id {sid!r} differs only in case from another row's; "
+                f"the ids name folders, which collide on case-insensitive file systems: choose another id"
             )
         if sid in seen:
             raise SheetError(

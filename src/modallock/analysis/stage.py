@@ -20,7 +20,19 @@ def _mkdirs(*paths) -> None:
 
 
 def _write_table(table: pd.DataFrame, path) -> None:
-    table.to_csv(path, index=False, float_format="%.6f")
+    try:
+        table.to_csv(path, index=False, float_format="%.6f")
+    except OSError as exc:
+        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc} (is the disk full or the folder "
+                                 f"read-only? free space or choose another results folder, then rerun)") from exc
+
+
+def _write_text(text: str, path) -> None:
+    try:
+        Path(path).write_text(text)
+    except OSError as exc:
+        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc} (is the disk full or the folder "
+                                 f"read-only? free space or choose another results folder, then rerun)") from exc
 
 
 def run_analyse_subject(subject: str, folder, source: str, recordings_cfg: dict, stimuli_cfg: dict,
@@ -39,7 +51,7 @@ def run_analyse_subject(subject: str, folder, source: str, recordings_cfg: dict,
     _write_table(result["glides"], glides_csv)
     _write_table(result["diagnostics"], diagnostics_csv)
     _write_table(result["subject"], subject_csv)
-    Path(textgrid).write_text(result["textgrid"])
+    _write_text(result["textgrid"], textgrid)
 
 
 def run_glide_figure(subject: str, f0_csv, glides_csv, stimuli_cfg: dict, analysis_cfg: dict, png,
