@@ -318,7 +318,7 @@ def load_recording(subject: str, folder: str | Path, recordings_cfg: dict, stimu
     trials = pd.concat(parts, ignore_index=True)
     dup = trials[trials.duplicated("trial", keep=False)]
     if len(dup):
-        first = dup.groupby("trial", sort=False).head(2).iloc[:2]
+        first = dup[dup["trial"] == dup["trial"].iloc[0]]
         a, b = first.iloc[0], first.iloc[1]
         raise RecordingError(
             f"trial {a.trial} is in {a.schedule} (row {a.row}) and in {b.schedule} (row {b.row}); number the "
