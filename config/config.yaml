@@ -112,7 +112,10 @@ recordings:
     template_lead_s: 4.0
     template_s: 60.0
     search_s: 0.05
-    # Glides off the fitted offset + drift line by more than this (s): ambiguous.
+    # A glide is found where the normalised correlation of its waveform with the loopback
+    # reaches this (a loopback copy: near 1); fewer than half found, or glides off the
+    # fitted offset + drift line by more than max_residual_s (s): ambiguous.
+    min_waveform_correlation: 0.8
     max_residual_s: 0.002
     # Voice: frames within voice_level_db of the loud (99th percentile) frames are voice;
     # the voice starts voice_lag_s after the onset (the synthetic cohort's mean onset

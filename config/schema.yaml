@@ -108,7 +108,8 @@ properties:
       alignment:
         type: object
         additionalProperties: false
-        required: [max_offset_s, hop_s, max_hz, template_lead_s, template_s, search_s, max_residual_s,
+        required: [max_offset_s, hop_s, max_hz, template_lead_s, template_s, search_s, min_waveform_correlation,
+                   max_residual_s,
                    voice_level_db, voice_lag_s, voice_search_s, voice_min_span_s, voice_max_residual_s,
                    exclusion_s, min_confidence]
         properties:
@@ -118,6 +119,7 @@ properties:
           template_lead_s: {type: number, minimum: 0, maximum: 60}
           template_s: {type: number, minimum: 5, maximum: 3600}
           search_s: {type: number, exclusiveMinimum: 0, maximum: 5}
+          min_waveform_correlation: {type: number, minimum: 0, maximum: 1}
           max_residual_s: {type: number, exclusiveMinimum: 0, maximum: 1}
           voice_level_db: {type: number, exclusiveMinimum: 0, maximum: 80}
           voice_lag_s: {type: number, minimum: 0, maximum: 2}

@@ -14,8 +14,10 @@ per recording file (``config['recordings']['alignment']``):
     a coarse lag from the correlation of log-spectrograms of that channel and of
     ``stimuli/sessions/{subject}.wav`` (the first ``template_s`` of the scheduled part;
     robust to the drift within it), then each reference glide is found to the sample by
-    cross-correlating its waveform near its predicted place, and ``offset_s, drift_ppm``
-    are the least-squares line through the glides' times.
+    cross-correlating its waveform near its predicted place (a glide counts as found when
+    the normalised correlation reaches ``min_waveform_correlation``: a loopback is the
+    glide itself, a voice imitating it is not), and ``offset_s, drift_ppm`` are the
+    least-squares line through the found glides' times (at least half must be found).
 ``voice``
     no loopback: the lag that best fits the voiced stretches of the analysed channel to
     the scheduled glide windows (each starting ``voice_lag_s`` after its onset), then each
@@ -157,8 +159,13 @@ def loopback_estimate(loop: np.ndarray, fs: int, playback: np.ndarray, fs_play: 
         r1 = r0 + len(glide) + int(round(2 * search * fs))
         if r0 < 0 or r1 > len(loop) or not len(glide):
             continue
-        c = signal.correlate(loop[r0:r1], glide, mode="valid", method="fft")
+        seg = loop[r0:r1]
+        c = signal.correlate(seg, glide, mode="valid", method="fft")
         k = int(np.argmax(c))
+        # a loopback is the glide itself (normalised correlation near 1); a voice imitating it is not
+        norm = np.sqrt(np.sum(glide**2) * np.sum(seg[k:k + len(glide)] ** 2))
+        if norm <= 0 or c[k] / norm < float(align_cfg["min_waveform_correlation"]):
+            continue
         frac = 0.0
         if 0 < k < len(c) - 1:
             den = c[k - 1] - 2 * c[k] + c[k + 1]
