@@ -157,6 +157,7 @@ def test_kill_9_during_a_simulator_job_recovers_to_identical_outputs(workflow_co
     log = wf.root / "logs/simulation/glide_short_rise.log"
     log.unlink()
     _kill_during(wf, target, log, "INFO")
+    assert not (glides / "short_rise.csv").exists()  # the run was cut short
     wf.run(target)
     assert digest(wf.root) == reference
 

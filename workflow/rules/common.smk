@@ -7,7 +7,14 @@ from pathlib import Path
 import modallock
 from snakemake.logging import logger
 from modallock.codeinputs import import_closure
+from modallock.locks import clear_stale_locks
 from modallock.sheets import read_subjects
+
+# A run killed with kill -9 leaves its lock: remove it when no other Snakemake works here,
+# so that the next run simply carries on (the profile's rerun-incomplete redoes the job).
+if clear_stale_locks():
+    logger.warning("removed the lock left by an interrupted run (no other Snakemake process works in this "
+                   "directory); its unfinished jobs are run again")
 
 # Jobs run in parallel, one per core: each job's numpy/scipy should use one thread (idle
 # BLAS worker threads otherwise spin and take CPU from the job beside them).

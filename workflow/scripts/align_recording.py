@@ -4,5 +4,5 @@ from modallock.smk import script_log
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
     p, out = snakemake.params, snakemake.output
-    run_alignment(snakemake.wildcards.subject, p.folder, snakemake.input.get("playback"), p.recordings,
+    run_alignment(snakemake.wildcards.subject, p.folder, next(iter(snakemake.input.playback), None), p.recordings,
                   p.stimuli, p.analysis, out.estimates, out.trials, logger=log)

@@ -6,4 +6,4 @@ with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
     out, p = snakemake.output, snakemake.params
     run_analyse_subject(snakemake.wildcards.subject, p.folder, p.source, p.recordings, p.stimuli, p.analysis,
                         out.f0, out.glides, out.diagnostics, out.subject, out.textgrid,
-                        snakemake.input.get("aligned"), logger=log)
+                        next(iter(snakemake.input.aligned), None), logger=log)
