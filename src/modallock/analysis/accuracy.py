@@ -1,5 +1,5 @@
-"""Accuracy of the analysis against a synthetic subject's ``truth.csv`` (issue 3,
-"What must hold"): f0 error on voiced frames and DR error on full glides."""
+"""Accuracy of the analysis against a synthetic subject's ``truth.csv`` (the synthetic
+cohort's acceptance measures): f0 error on voiced frames and DR error on full glides."""
 
 from __future__ import annotations
 
