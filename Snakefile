@@ -1,17 +1,16 @@
 # modallock: the glide experiment of Aalto, Malinen & Vainio, from stimulus to statistics.
 # Thin on purpose: load and validate the config, include one rule file per stage,
 # define the default target. The logic is in the package under src/modallock.
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 
 configfile: "config/config.yaml"
-# keys written twice, schema (keys named), relations between values: before any job
+# keys written twice, the schema (config/schema.yaml; keys named), relations between values
 from modallock.config import check_config, check_config_files
 
 check_config_files(workflow.configfiles)
 check_config(config, f"{workflow.basedir}/config/schema.yaml")
-validate(config, "config/schema.yaml")
 
 report: "workflow/report/workflow.rst"
 
