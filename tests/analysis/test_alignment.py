@@ -84,8 +84,8 @@ def test_loopback_finds_offset_and_drift(tmp_path, session, config, playback_wav
     est, trials = align(folder, session, config, 1, playback_wav)
     row = est.iloc[0]
     assert row.method == "loopback" and row.file == str(folder / "session.wav")
-    assert abs(row.offset_s - offset_s) < 0.0005, row.offset_s
-    assert abs(row.drift_ppm - drift_ppm) < 5.0, row.drift_ppm
+    assert abs(row.offset_s - offset_s) < 0.0001, row.offset_s
+    assert abs(row.drift_ppm - drift_ppm) < 1.0, row.drift_ppm
     assert row.confidence >= config["recordings"]["alignment"]["min_confidence"]
     np.testing.assert_allclose(trials["glide_onset_s"], true_onsets, atol=0.001)
     assert list(trials.columns) == ["session", "trial", "vowel", "direction", "speed", "glide_onset_s",

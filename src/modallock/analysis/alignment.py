@@ -170,8 +170,9 @@ def loopback_estimate(loop: np.ndarray, fs: int, playback: np.ndarray, fs_play: 
         if 0 < k < len(c) - 1:
             den = c[k - 1] - 2 * c[k] + c[k + 1]
             frac = 0.5 * (c[k - 1] - c[k + 1]) / den if den != 0 else 0.0
-        found_s.append(onset)
-        found_r.append((r0 + k + frac) / fs)
+        # the best match of a glide stretched by the drift lines up its middle: fit the middles
+        found_s.append(onset + 0.5 * len(glide) / fs)
+        found_r.append((r0 + k + frac) / fs + 0.5 * len(glide) / fs)
         if len(found_s) >= 2:
             offset, drift, _ = _fit_line(np.array(found_s), np.array(found_r))
             scale = 1.0 + drift * 1e-6
