@@ -85,7 +85,8 @@ rule analyse_subject:
         # the content of every file read: a replaced recording reruns, whatever its time stamp
         content=lambda w: (content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE)
                            if w.subject in RECORDED_SUBJECTS else {}),
-        recordings={k: v for k, v in config["recordings"].items() if k not in ("align", "sync_channel")},
+        # the alignment's settings reach this job through its aligned schedule (input)
+        recordings={k: v for k, v in config["recordings"].items() if k not in ("align", "sync_channel", "alignment")},
         stimuli=config["stimuli"],
         analysis=ANALYSIS_CONFIG,
     log:

@@ -240,7 +240,10 @@ def content_digest(paths: list[str], cache_path: str | Path | None = None) -> di
             cache = {}
     out, changed = {}, False
     for path in paths:
-        st = os.stat(path)
+        try:
+            st = os.stat(path)
+        except OSError:
+            continue  # a missing input: Snakemake names it
         key = f"{st.st_size}:{st.st_mtime_ns}:{st.st_ctime_ns}:{st.st_ino}"
         hit = cache.get(path)
         if hit and hit[0] == key:
