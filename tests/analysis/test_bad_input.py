@@ -308,3 +308,28 @@ def test_layout_module_is_light():
     imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
     imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
     assert imported <= {"__future__", "csv", "hashlib", "json", "os", "re", "pathlib"}
+
+
+def test_reading_the_windows_of_a_long_stereo_session_costs_the_windows_only(tmp_path, config):
+    """A 10-minute stereo session: the analysis reads its glide windows, not the whole file
+    (benchmarks/recording_intake.py measures the 40-minute case)."""
+    import tracemalloc
+
+    fs, minutes = 44100, 10
+    folder = tmp_path / "M01"
+    folder.mkdir()
+    sf.write(folder / "session.wav", np.zeros((minutes * 60 * fs, 2), np.int16), fs, subtype="PCM_16")
+    onsets = np.arange(5.0, minutes * 60 - 10, 25.0)
+    pd.DataFrame({"trial": np.arange(1, onsets.size + 1), "vowel": "a", "direction": "rise", "speed": "slow",
+                  "glide_onset_s": onsets}).to_csv(folder / "trials.csv", index=False)
+    rec = load_recording("M01", folder, {**config["recordings"], "channel": 1}, config["stimuli"],
+                         config["analysis"]["window"])
+    tracemalloc.start()
+    with sf.SoundFile(str(folder / "session.wav")) as fh:
+        n = sum(rec.read_span(fh, int(r.window_start_s * fs), int(r.window_end_s * fs)).size
+                for r in rec.trials.itertuples(index=False))
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    whole_float64 = minutes * 60 * fs * 2 * 8
+    assert n == pytest.approx(onsets.size * 3.75 * fs, rel=0.01)
+    assert peak < 0.02 * whole_float64, peak  # one window at a time (about 1.3 MB), not 423 MB

@@ -241,3 +241,13 @@ def test_alignment_in_the_workflow(workflow_copy, config):
     glides = pd.read_csv(wf.root / "results/glides/P01.csv")
     assert len(glides) == 24 and glides["full"].mean() > 0.9
     assert pd.read_csv(wf.root / "results/subjects/P01.csv")["qualified"].iloc[0]
+
+
+def test_parsing_the_workflow_loads_neither_praat_nor_numba(workflow_copy):
+    wf = workflow_copy
+    cmd = [sys.executable, "-X", "importtime", "-m", "snakemake", "-n", "-q"]
+    proc = subprocess.run(cmd, cwd=wf.root, capture_output=True, text=True, env=wf.env, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    imported = {line.rsplit("|", 1)[-1].strip() for line in proc.stderr.splitlines() if line.startswith("import time")}
+    assert "modallock.analysis.layout" in imported
+    assert not {"parselmouth", "numba"} & imported
