@@ -99,9 +99,9 @@ def test_one_bad_subject_never_stops_the_others(workflow_copy, copy_recording):
     assert not (wf.root / "results/glides/BAD1.csv").exists()
 
 
-def _kill_during(wf: "object", target: str, log: Path, ready: str, *args: str) -> None:
-    """Start ``snakemake --cores 1 target``, kill -9 its whole process group once ``log``
-    holds ``ready`` (the job is working), and wait for it to die."""
+def _kill_during(wf: "object", target: str, log: Path, ready: str, *args: str, delay_s: float = 0.3) -> None:
+    """Start ``snakemake --cores 1 target``, kill -9 its whole process group ``delay_s``
+    after ``log`` holds ``ready`` (the job is working), and wait for it to die."""
     cmd = [sys.executable, "-m", "snakemake", "--cores", "1", target, *args]
     proc = subprocess.Popen(cmd, cwd=wf.root, env=wf.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
@@ -115,7 +115,7 @@ def _kill_during(wf: "object", target: str, log: Path, ready: str, *args: str) -
             time.sleep(0.05)
         else:
             pytest.fail(f"{log} never showed {ready!r}")
-        time.sleep(0.3)
+        time.sleep(delay_s)
         os.killpg(proc.pid, signal.SIGKILL)
     finally:
         proc.wait(timeout=60)
@@ -137,7 +137,7 @@ def test_kill_9_during_an_analysis_job_recovers_to_identical_outputs(workflow_co
 TINY_SIM = {
     "simulator": {"calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2}, "settle_s": 0.2},
 }
-TINY_GLIDES = {"short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 0.6,
+TINY_GLIDES = {"short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 12.0,
                               "feedback": True}}
 
 
@@ -156,7 +156,8 @@ def test_kill_9_during_a_simulator_job_recovers_to_identical_outputs(workflow_co
     shutil.rmtree(glides)
     log = wf.root / "logs/simulation/glide_short_rise.log"
     log.unlink()
-    _kill_during(wf, target, log, "INFO")
+    # the job's log opens when it starts (its one line is written at the end): kill 0.5 s in
+    _kill_during(wf, target, log, "", delay_s=0.5)
     assert not (glides / "short_rise.csv").exists()  # the run was cut short
     wf.run(target)
     assert digest(wf.root) == reference

@@ -32,7 +32,8 @@ SCHEDULE_FLAGS = ("onset", "direction", "speed")
 
 def schedule_flags(trials: pd.DataFrame, audio: pd.DataFrame, measures: pd.DataFrame, stimuli_cfg: dict,
                    check_cfg: dict, min_voiced_frames: int) -> pd.DataFrame:
-    """Per trial: ``voice_onset_s, voice_duration_s, schedule_flag`` ('' or one of :data:`SCHEDULE_FLAGS`).
+    """Per trial: ``voice_onset_s, voice_duration_s, schedule_flag`` ('' or one of :data:`SCHEDULE_FLAGS`)
+    and ``judged`` (enough voicing to judge the trial).
 
     Parameters
     ----------
@@ -56,7 +57,8 @@ def schedule_flags(trials: pd.DataFrame, audio: pd.DataFrame, measures: pd.DataF
         onset = float(a.loc[tr.trial, "voice_onset_s"])
         duration = float(a.loc[tr.trial, "voice_end_s"]) - onset
         flag = ""
-        if int(m.loc[tr.trial, "wide_n_voiced"]) >= min_voiced_frames and np.isfinite(onset):
+        judged = bool(int(m.loc[tr.trial, "wide_n_voiced"]) >= min_voiced_frames and np.isfinite(onset))
+        if judged:
             own = GlideSpec.from_config(stimuli_cfg, tr.direction, tr.speed).total_s
             other = GlideSpec.from_config(stimuli_cfg, tr.direction, "slow" if tr.speed == "fast" else "fast").total_s
             r = float(m.loc[tr.trial, "reference_correlation"])
@@ -66,7 +68,8 @@ def schedule_flags(trials: pd.DataFrame, audio: pd.DataFrame, measures: pd.DataF
                 flag = "direction"
             elif abs(duration - other) < abs(duration - own):
                 flag = "speed"
-        rows.append({"trial": tr.trial, "voice_onset_s": onset, "voice_duration_s": duration, "schedule_flag": flag})
+        rows.append({"trial": tr.trial, "voice_onset_s": onset, "voice_duration_s": duration, "schedule_flag": flag,
+                     "judged": judged})
     return pd.DataFrame(rows)
 
 
@@ -79,7 +82,7 @@ def check_subject_schedule(subject: str, trials: pd.DataFrame, flags: pd.DataFra
         Naming the subject, the trials, the likely cause (offset, swapped rows or the
         wrong list) and the fix.
     """
-    judged = flags[np.isfinite(flags["voice_onset_s"])]
+    judged = flags[flags["judged"]]
     bad = flags[flags["schedule_flag"] != ""]
     limit = float(check_cfg["max_disagreeing_fraction"])
     if not len(judged) or len(bad) / len(judged) <= limit:
