@@ -189,7 +189,7 @@ synthetic:
     # Jump size (Hz): mean, SD, min, max (the paper's numerical experiment: 100 Hz;
     # the subjects' compensation makes the observed jumps smaller). With the drift and
     # warp above, these defaults give the cohort's true f0 the statistics of the
-    # paper's Table 1 (benchmarks/synthetic_speed.py: [ɑ] 0.338 +- 0.092, [i] 0.322 +-
+    # paper's Table 1 (perf/synthetic_speed.py: [ɑ] 0.338 +- 0.092, [i] 0.322 +-
     # 0.107, mixed-model vowel effect -0.016; paper 0.337, 0.320, -0.017).
     size_hz: [15.0, 6.0, 5.0, 35.0]
     position_sd_cents: 40.0
@@ -421,7 +421,7 @@ simulator:
     # where the [ø:] stand-in glides lock at F1 and are released (with 1.4 times this
     # moment f0 stayed locked at F1 to the end of the falling glide; with 0.43 times it,
     # the feasibility study's H0 = 6 mm, there was frequency pulling but no jump).
-    # 0.42–0.44 mm all meet every acceptance check (benchmarks/simulator_robustness.py).
+    # 0.42–0.44 mm all meet every acceptance check (perf/simulator_robustness.py).
     length_mm: 5.0
     spring_offset_mm: 2.0
     width_mm: 12.0

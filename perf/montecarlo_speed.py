@@ -1,6 +1,6 @@
 """Speed of the DR Monte Carlo: closed form vs sampled trajectories (prints medians).
 
-    python benchmarks/montecarlo_speed.py
+    python perf/montecarlo_speed.py
 
 The closed form (modallock.stats.montecarlo.jump_pattern_dr) against the sampled-
 trajectory DR of the analysis stage (modallock.dr.duration_ratio_batch) on tokens

@@ -8,7 +8,7 @@ Measures, in a fresh clone of the current commit (its own package on PYTHONPATH)
 3. the incremental run after adding one subject (a copy of a synthetic subject's recording
    dropped into ``recordings/``), including the statistics and ``snakemake --report``.
 
-Usage: ``python benchmarks/pipeline.py [--repeats 3] [--keep]``. Prints one ``name=value`` line
+Usage: ``python perf/pipeline.py [--repeats 3] [--keep]``. Prints one ``name=value`` line
 per figure; goals: full < 300 s, no-op < 10 s, new subject < 60 s.
 """
 

@@ -14,7 +14,7 @@ flow's division, the log of the aerodynamic force and the 2x2 solves: latency, n
 arithmetic) a little over half, the modal tract step (2(N + 1) independent
 multiply-adds, vectorised) a third, the controller and the output the rest.
 
-    python benchmarks/simulator_speed.py [--repeats 9]
+    python perf/simulator_speed.py [--repeats 9]
 """
 
 from __future__ import annotations

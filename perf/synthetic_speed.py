@@ -2,7 +2,7 @@
 
 Run from the project root::
 
-    python benchmarks/synthetic_speed.py [--repeats 3] [--no-praat]
+    python perf/synthetic_speed.py [--repeats 3] [--no-praat]
 
 Prints
 * the median wall time to synthesise a whole 5-block virtual subject (audio + truth),
