@@ -12,8 +12,11 @@ report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/stimuli.smk"
-for _stage in STAGES:
-    include: f"workflow/rules/{_stage}.smk"
+include: "workflow/rules/synthetic.smk"
+include: "workflow/rules/analysis.smk"
+include: "workflow/rules/stats.smk"
+include: "workflow/rules/simulation.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:

@@ -29,7 +29,7 @@ from modallock.design import CONDITIONS
 from modallock.dr import duration_ratio, is_full
 from modallock.sheets import read_subjects
 from modallock.synthetic import subject_pitch, synthesize_subject, write_subject
-from modallock.trials import make_trial_list, subject_seed
+from modallock.stimuli.trials import make_trial_list, subject_seed
 
 PAPER_TABLE_1 = {  # paper, Table 1: mean, SD, N
     ("a", "fall", "fast"): (0.341, 0.099, 106), ("i", "fall", "fast"): (0.324, 0.108, 105),

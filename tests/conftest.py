@@ -16,7 +16,7 @@ PROJECT = Path(__file__).resolve().parents[1]
 
 #: What a temporary copy of the workflow contains: the copy runs its own package sources
 #: (``src`` on PYTHONPATH), as a checkout does, and finds its workflow profile (``profiles``).
-WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src")
+WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src", "requirements")
 
 
 @pytest.fixture(scope="session")

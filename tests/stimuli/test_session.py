@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from modallock.session import SCHEDULE_COLUMNS, cue_duration_s, schedule, session_playback
-from modallock.stimuli import GlideSpec, cue, n_samples, reference_glide
-from modallock.trials import make_trial_list
+from modallock.stimuli.session import SCHEDULE_COLUMNS, cue_duration_s, schedule, session_playback
+from modallock.stimuli.sounds import GlideSpec, cue, n_samples, reference_glide
+from modallock.stimuli.trials import make_trial_list
 
 
 @pytest.fixture(scope="module")

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import soundfile as sf
 
-from modallock.stimuli import (
+from modallock.stimuli.sounds import (
     MANIFEST_COLUMNS,
     GlideSpec,
     cue,

@@ -6,7 +6,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from modallock.design import Condition
-from modallock.trials import (
+from modallock.stimuli.trials import (
     TrialListError,
     find_violations,
     longest_runs,

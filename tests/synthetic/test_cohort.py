@@ -8,10 +8,10 @@ import parselmouth
 import pytest
 import soundfile as sf
 
-from modallock.session import SCHEDULE_COLUMNS, cue_duration_s, schedule, schedule_samples
-from modallock.stimuli import GlideSpec
+from modallock.stimuli.session import SCHEDULE_COLUMNS, cue_duration_s, schedule, schedule_samples
+from modallock.stimuli.sounds import GlideSpec
 from modallock.synthetic import write_subject
-from modallock.trials import make_trial_list
+from modallock.stimuli.trials import make_trial_list
 
 FILES = ("session.wav", "trials.csv", "truth.csv", "truth_trials.csv", "subject.json")
 

@@ -7,10 +7,10 @@ import pandas as pd
 import pytest
 
 from modallock.dr import critical_frequencies, duration_ratio, is_full
-from modallock.stimuli import GlideSpec
+from modallock.stimuli.sounds import GlideSpec
 from modallock.synthetic import FAILURE_KINDS, subject_pitch
 from modallock.synthetic.voice import modal_locking, soft_limit, time_warp
-from modallock.trials import make_trial_list
+from modallock.stimuli.trials import make_trial_list
 
 F_A, F_a, F_b, F_B = critical_frequencies()
 
@@ -193,7 +193,7 @@ def test_unknown_profile_and_bad_config_name_the_key(config):
 def test_cohort_truth_looks_like_the_papers_table_1(config):
     """The default cohort (8 passing subjects, 4 x 5 + 4 x 4 blocks), DR of the true f0 on
     full glides: means near the paper's 0.31-0.34, SDs near 0.07-0.11, [i] below [ɑ]."""
-    from modallock.trials import subject_seed
+    from modallock.stimuli.trials import subject_seed
 
     rows = []
     for k in range(8):

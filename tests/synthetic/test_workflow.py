@@ -5,7 +5,7 @@ import hashlib
 import pandas as pd
 import soundfile as sf
 
-from modallock.session import schedule
+from modallock.stimuli.session import schedule
 
 SHEET = [
     {"subject_id": "synA", "n_blocks": 1, "synthetic": "pass", "notes": "passes"},

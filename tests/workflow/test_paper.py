@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 from modallock.design import CONDITIONS
-from modallock.paper import compare_montecarlo, compare_table1, compare_table2, paper_values
+from modallock.report.paper import compare_montecarlo, compare_table1, compare_table2, paper_values
 
 
 def test_paper_values_match_the_paper_text():

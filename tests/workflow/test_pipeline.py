@@ -69,6 +69,7 @@ def test_whole_pipeline_report_noop_and_new_subject(workflow_copy):
     assert (root / "results/figures/report/locking_sketch.png").stat().st_size > 10_000
     provenance = json.loads((root / "results/provenance.json").read_text())
     assert provenance["versions"]["praat"] and provenance["versions"]["numba"] and len(provenance["config_sha256"]) == 64
+    assert set(provenance["differs_from_lock"]) == {"lock", "python", "packages"}
 
     # the report: one self-contained HTML file with every stage's category
     wf.run("--report", "results/report.html")

@@ -14,11 +14,23 @@ from modallock.sheets import read_subjects
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-# Stages after stimuli, included in this order when their rule file exists.
-STAGES = [
-    s for s in ("synthetic", "analysis", "stats", "simulation", "report")
-    if Path(workflow.basedir, "workflow", "rules", f"{s}.smk").exists()
-]
+# The stages, in the order the Snakefile includes their rule files (every one is always there).
+STAGES = ("stimuli", "synthetic", "analysis", "stats", "simulation", "report")
+
+# The report's categories (`snakemake --report`), one per stage; every rule file names
+# its category through this table, so the report's sections are defined once.
+REPORT = {
+    "provenance": "0. Provenance",
+    "stimuli": "1. Stimuli",
+    "subjects": "2. Subjects",
+    "stats": "3. Statistics",
+    "montecarlo": "4. Monte Carlo",
+    "simulation": "5. Simulation",
+}
+
+# The exact versions the documented figures were measured with (requirements/make_lock.py);
+# results/provenance.json lists every installed version that differs from it.
+LOCK_FILE = "requirements/lock.txt"
 
 SUBJECTS = read_subjects(config["subjects_sheet"])
 # Real subjects listed in the sheet: trial list + session playback to record with.
@@ -48,7 +60,7 @@ def script_code(script):
 def subject_seed_of(subject):
     """The seed of a subject's trial list: from the sheet, else derived from the id."""
     import pandas as pd
-    from modallock.trials import subject_seed
+    from modallock.stimuli.trials import subject_seed
 
     given = SUBJECTS.loc[subject, "seed"]
     return subject_seed(subject, config["seed"]) if pd.isna(given) else int(given)

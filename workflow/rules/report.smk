@@ -1,7 +1,5 @@
 # The reproduction report (`snakemake --report results/report.html`) and the run's provenance.
-from modallock.provenance import config_hash, git_state
-
-STATS_REPORT = "3. Statistics"
+from modallock.report.provenance import config_hash, git_state
 
 
 rule paper_comparison:
@@ -10,17 +8,17 @@ rule paper_comparison:
         lme="results/stats/lme.csv",
         ttests="results/stats/ttests.csv",
         montecarlo="results/montecarlo/dr_jump.csv",
-        code=script_code("report_tables.py"),
+        code=script_code("paper_comparison.py"),
     output:
-        table1=report("results/report/table1_vs_paper.csv", category=STATS_REPORT, caption="../report/table1_vs_paper.rst"),
-        table2=report("results/report/table2_vs_paper.csv", category=STATS_REPORT, caption="../report/table2_vs_paper.rst"),
-        ttests=report("results/report/ttests_vs_paper.csv", category=STATS_REPORT, caption="../report/ttests_vs_paper.rst"),
-        montecarlo=report("results/report/montecarlo_vs_paper.csv", category="4. Monte Carlo",
+        table1=report("results/report/table1_vs_paper.csv", category=REPORT["stats"], caption="../report/table1_vs_paper.rst"),
+        table2=report("results/report/table2_vs_paper.csv", category=REPORT["stats"], caption="../report/table2_vs_paper.rst"),
+        ttests=report("results/report/ttests_vs_paper.csv", category=REPORT["stats"], caption="../report/ttests_vs_paper.rst"),
+        montecarlo=report("results/report/montecarlo_vs_paper.csv", category=REPORT["montecarlo"],
                           caption="../report/montecarlo_vs_paper.rst"),
     log:
         "logs/report/paper_comparison.log",
     script:
-        "../scripts/report_tables.py"
+        "../scripts/paper_comparison.py"
 
 
 rule report_figures:
@@ -33,11 +31,11 @@ rule report_figures:
         jumps="results/simulation/jumps.csv",
         code=script_code("report_figures.py"),
     output:
-        dr_by_condition=report("results/figures/report/dr_by_condition.png", category=STATS_REPORT,
+        dr_by_condition=report("results/figures/report/dr_by_condition.png", category=REPORT["stats"],
                                caption="../report/dr_by_condition.rst"),
-        predicted_vs_observed=report("results/figures/report/predicted_vs_observed.png", category="5. Simulation",
+        predicted_vs_observed=report("results/figures/report/predicted_vs_observed.png", category=REPORT["simulation"],
                                      caption="../report/predicted_vs_observed.rst"),
-        locking_sketch=report("results/figures/report/locking_sketch.png", category="5. Simulation",
+        locking_sketch=report("results/figures/report/locking_sketch.png", category=REPORT["simulation"],
                               caption="../report/locking_sketch.rst"),
     log:
         "logs/report/report_figures.log",
@@ -57,11 +55,11 @@ _PRODUCTS = list(ALL_TARGETS)
 rule provenance:
     input:
         _PRODUCTS,
+        lock=LOCK_FILE,
         code=script_code("provenance.py"),
     output:
-        report("results/provenance.json", category="0. Provenance", caption="../report/provenance.rst"),
+        report("results/provenance.json", category=REPORT["provenance"], caption="../report/provenance.rst"),
     params:
-        project_dir=workflow.basedir,
         config_sha256=config_hash(config),
         git=str(git_state(workflow.basedir)),
     log:

@@ -1,5 +1,6 @@
-# Statistics stage (issue 4): Table 1, t-tests, mixed model and model selection from
-# results/glides/all.csv (made by the analysis stage), and the DR Monte Carlo.
+# Statistics stage (paper, "Quantification of the jumping pattern", "Data analysis",
+# "Results"): Table 1, t-tests, mixed model and model selection from results/glides/all.csv
+# (made by the analysis stage), and the DR Monte Carlo.
 
 GLIDES_CSV = "results/glides/all.csv"
 STATS_OUTPUTS = [
@@ -10,7 +11,6 @@ MONTECARLO_OUTPUTS = ["results/montecarlo/dr_jump.csv", "results/montecarlo/dr_s
                       "results/montecarlo/dr_sweep.png"]
 
 ALL_TARGETS.extend(MONTECARLO_OUTPUTS + STATS_OUTPUTS)
-STATS_REPORT = "3. Statistics"
 
 
 rule stats_table1:
@@ -33,7 +33,7 @@ rule stats_ttests:
         glides=GLIDES_CSV,
         code=script_code("stats_ttests.py"),
     output:
-        report("results/stats/ttests.csv", category=STATS_REPORT, caption="../report/ttests.rst"),
+        report("results/stats/ttests.csv", category=REPORT["stats"], caption="../report/ttests.rst"),
     params:
         stats=config["stats"],
     log:
@@ -48,7 +48,7 @@ rule stats_lme:
         code=script_code("stats_lme.py"),
     output:
         lme="results/stats/lme.csv",
-        selection=report("results/stats/model_selection.csv", category=STATS_REPORT,
+        selection=report("results/stats/model_selection.csv", category=REPORT["stats"],
                          caption="../report/model_selection.rst"),
         fit="results/stats/lme_fit.csv",
     params:
@@ -78,7 +78,7 @@ rule montecarlo_sweep:
         code=script_code("montecarlo_sweep.py"),
     output:
         csv="results/montecarlo/dr_sweep.csv",
-        png=report("results/montecarlo/dr_sweep.png", category="4. Monte Carlo", caption="../report/dr_sweep.rst"),
+        png=report("results/montecarlo/dr_sweep.png", category=REPORT["montecarlo"], caption="../report/dr_sweep.rst"),
     params:
         montecarlo=config["montecarlo"],
     log:

@@ -5,7 +5,7 @@
 
 rule stimuli:
     input:
-        code=script_code("make_stimuli.py"),
+        code=script_code("stimuli.py"),
     output:
         manifest="stimuli/manifest.csv",
         wavs=expand("stimuli/glides/glide_{direction}_{speed}.wav", direction=["fall", "rise"], speed=["fast", "slow"])
@@ -15,12 +15,12 @@ rule stimuli:
     log:
         "logs/stimuli/stimuli.log",
     script:
-        "../scripts/make_stimuli.py"
+        "../scripts/stimuli.py"
 
 
 rule trial_list:
     input:
-        code=script_code("make_trial_list.py"),
+        code=script_code("trial_list.py"),
     output:
         "stimuli/trial_lists/{subject}.csv",
     params:
@@ -30,14 +30,14 @@ rule trial_list:
     log:
         "logs/stimuli/trial_list_{subject}.log",
     script:
-        "../scripts/make_trial_list.py"
+        "../scripts/trial_list.py"
 
 
 rule session_playback:
     input:
         manifest="stimuli/manifest.csv",
         trial_list="stimuli/trial_lists/{subject}.csv",
-        code=script_code("make_session.py"),
+        code=script_code("session_playback.py"),
     output:
         wav="stimuli/sessions/{subject}.wav",
         schedule="stimuli/sessions/{subject}.csv",
@@ -47,7 +47,7 @@ rule session_playback:
     log:
         "logs/stimuli/session_{subject}.log",
     script:
-        "../scripts/make_session.py"
+        "../scripts/session_playback.py"
 
 
 rule stimuli_figures:
@@ -56,11 +56,11 @@ rule stimuli_figures:
         trial_lists=expand("stimuli/trial_lists/{subject}.csv", subject=TRIAL_LIST_SUBJECTS),
         code=script_code("stimuli_figures.py"),
     output:
-        glides=report("results/figures/stimuli/reference_glides.png", category="1. Stimuli",
+        glides=report("results/figures/stimuli/reference_glides.png", category=REPORT["stimuli"],
                       caption="../report/reference_glides.rst"),
-        summary=report("results/stimuli/trial_list_summary.csv", category="1. Stimuli",
+        summary=report("results/stimuli/trial_list_summary.csv", category=REPORT["stimuli"],
                        caption="../report/trial_list_summary.rst"),
-        counts=report("results/stimuli/condition_counts.csv", category="1. Stimuli",
+        counts=report("results/stimuli/condition_counts.csv", category=REPORT["stimuli"],
                       caption="../report/condition_counts.rst"),
     params:
         stimuli=config["stimuli"],

@@ -1,4 +1,4 @@
-# Stage synthetic -- the embedded default data (issue 3, "Synthetic cohort"): each
+# Stage synthetic -- the embedded default data (the synthetic cohort): each
 # virtual subject of config/subjects.tsv (column `synthetic` = behaviour profile)
 # performs her own trial list; her session is written in the recordings contract
 # (session.wav + trials.csv) with the true f0 of every trial beside it (truth.csv).

@@ -1,11 +1,6 @@
 """Rule `provenance`: results/provenance.json."""
-import json
-
-from modallock.provenance import collect
+from modallock.report.stage import run_provenance
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:
-    record = collect(snakemake.config, directory=snakemake.params.project_dir)
-    with open(snakemake.output[0], "w") as fh:
-        json.dump(record, fh, indent=2)
-    log.info("provenance: %s", record["git"])
+with script_log(snakemake):
+    run_provenance(snakemake.config, snakemake.params.project_dir, snakemake.input.lock, snakemake.output[0])

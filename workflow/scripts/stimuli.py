@@ -1,11 +1,6 @@
 """Rule `stimuli`: reference glides, cues and stimuli/manifest.csv."""
-from pathlib import Path
-
 from modallock.smk import script_log
-from modallock.stimuli import write_stimulus_set
+from modallock.stimuli.stage import run_stimuli
 
-with script_log(snakemake) as log:
-    manifest_path = Path(snakemake.output.manifest)
-    manifest = write_stimulus_set(snakemake.params.stimuli, manifest_path.parent, project_dir=".")
-    manifest.to_csv(manifest_path, index=False)
-    log.info("wrote %d stimuli to %s", len(manifest), manifest_path.parent)
+with script_log(snakemake):
+    run_stimuli(snakemake.params.stimuli, snakemake.output.manifest)

@@ -1,7 +1,7 @@
 """Figures of the report that combine stages: DR per subject and condition, predicted vs observed DR.
 
 Each function reads files the workflow made and writes one PNG; the paper's numbers come
-from :mod:`modallock.paper`.
+from :mod:`modallock.report.paper`.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .design import CONDITIONS, IPA
+from ..design import CONDITIONS, IPA
 from .paper import paper_values
 
 NOMINAL_DR = 1.0 / 3.0  # the DR of a logarithmically linear full glide (paper, "Quantification ...")

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pandas as pd
 
-PAPER_DIR = Path(__file__).resolve().parent / "data" / "paper"
+PAPER_DIR = Path(__file__).resolve().parents[1] / "data" / "paper"
 
 
 def paper_values(name: str) -> pd.DataFrame:

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .stimuli import GlideSpec, zero_crossing_frequency
+from .sounds import GlideSpec, zero_crossing_frequency
 
 
 def plot_reference_glides(manifest_path: str | Path, stimuli_cfg: dict, out_path: str | Path) -> pd.DataFrame:

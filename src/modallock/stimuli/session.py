@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .stimuli import GlideSpec, n_samples
+from .sounds import GlideSpec, n_samples
 
 SCHEDULE_COLUMNS = ("trial", "vowel", "direction", "speed", "glide_onset_s")
 

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .design import DIRECTIONS, SPEEDS, VOWELS, check_label
+from ..design import DIRECTIONS, SPEEDS, VOWELS, check_label
 
 MANIFEST_COLUMNS = ("file", "kind", "vowel", "direction", "speed", "duration_s", "onset_hz", "offset_hz")
 

@@ -19,7 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from .design import CONDITIONS, FACTORS, LEVELS, Condition
+from ..design import CONDITIONS, FACTORS, LEVELS, Condition
 
 TRIAL_LIST_COLUMNS = ("trial", "block", "vowel", "direction", "speed")
 PLURAL = {"stimulus": "stimuli", "vowel": "vowels", "direction": "directions", "speed": "speeds"}

@@ -1,4 +1,4 @@
-"""The synthetic cohort: virtual subjects who imitate the reference glides (issue 3).
+"""The synthetic cohort (the default data): virtual subjects who imitate the reference glides.
 
 Each virtual subject has a behaviour profile (``pass`` or one of the paper's failure
 patterns, "Data analysis"), a female vocal tract and a glottal source drawn from her

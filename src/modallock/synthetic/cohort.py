@@ -38,8 +38,8 @@ import pandas as pd
 import soundfile as sf
 from scipy.signal import lfilter
 
-from ..session import schedule, schedule_samples
-from ..stimuli import GlideSpec
+from ..stimuli.session import schedule, schedule_samples
+from ..stimuli.sounds import GlideSpec
 from .source_filter import source_coefficients, synthesize_voice
 from .voice import VirtualSubject, draw_kind, draw_subject, trial_pitch
 

@@ -29,7 +29,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from ..dr import critical_frequencies
-from ..stimuli import GlideSpec
+from ..stimuli.sounds import GlideSpec
 
 #: Kinds of glide production. ``glide`` and ``short`` are a passing subject's.
 KINDS: tuple[str, ...] = ("glide", "short", "octave", "static", "undulating", "narrow")
