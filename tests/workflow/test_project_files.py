@@ -1,0 +1,28 @@
+"""The files a user reads before the code: licence, citation, lock."""
+
+import re
+import tomllib
+
+import yaml
+
+from ..conftest import PROJECT
+
+
+def test_license_is_the_mit_licence_pyproject_declares():
+    pyproject = tomllib.loads((PROJECT / "pyproject.toml").read_text())
+    assert pyproject["project"]["license"]["text"] == "MIT"
+    text = (PROJECT / "LICENSE").read_text()
+    assert text.startswith("MIT License") and "Permission is hereby granted, free of charge" in text
+
+
+def test_citation_cites_the_software_and_the_paper_it_reproduces():
+    cff = yaml.safe_load((PROJECT / "CITATION.cff").read_text())
+    pyproject = tomllib.loads((PROJECT / "pyproject.toml").read_text())
+    assert cff["cff-version"] == "1.2.0" and cff["type"] == "software"
+    assert cff["version"] == pyproject["project"]["version"] and cff["license"] == "MIT"
+    paper = cff["preferred-citation"]
+    assert [a["family-names"] for a in paper["authors"]] == ["Aalto", "Malinen", "Vainio"]
+    tex = PROJECT.parent / "shared" / "paper.tex"
+    if tex.is_file():  # the paper's own title, where the paper is at hand
+        title = re.search(r"\\title\{(.*?)\}\n", tex.read_text(), re.S).group(1)
+        assert paper["title"] == " ".join(title.replace("\\\\", " ").split())
