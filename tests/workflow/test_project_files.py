@@ -26,3 +26,17 @@ def test_citation_cites_the_software_and_the_paper_it_reproduces():
     if tex.is_file():  # the paper's own title, where the paper is at hand
         title = re.search(r"\\title\{(.*?)\}\n", tex.read_text(), re.S).group(1)
         assert paper["title"] == " ".join(title.replace("\\\\", " ").split())
+
+
+def test_conda_environment_lists_the_same_packages_as_pyproject():
+    """workflow/envs/modallock.yaml (for --software-deployment-method conda; not run here:
+    no conda on the project's machines) installs pyproject's dependencies, then the project."""
+    env = yaml.safe_load((PROJECT / "workflow" / "envs" / "modallock.yaml").read_text())
+    pip = next(d["pip"] for d in env["dependencies"] if isinstance(d, dict))
+    dependencies = tomllib.loads((PROJECT / "pyproject.toml").read_text())["project"]["dependencies"]
+    assert pip[:-1] == dependencies
+    assert pip[-1] == "--editable ../.."
+    assert (PROJECT / "workflow" / "envs" / pip[-1].split()[1] / "pyproject.toml").is_file()
+    python = next(d for d in env["dependencies"] if isinstance(d, str) and d.startswith("python="))
+    requires = tomllib.loads((PROJECT / "pyproject.toml").read_text())["project"]["requires-python"]
+    assert requires == ">=3.11" and python == "python=3.11"

@@ -28,6 +28,10 @@ REPORT = {
     "simulation": "5. Simulation",
 }
 
+# The software environment of every step, for `snakemake --software-deployment-method conda`
+# (each rule's conda directive names it; the path is relative to the rule files' folder).
+CONDA_ENV = "../envs/modallock.yaml"
+
 # The exact versions the documented figures were measured with (requirements/make_lock.py);
 # results/provenance.json lists every installed version that differs from it.
 LOCK_FILE = "requirements/lock.txt"

@@ -10,13 +10,24 @@ rule paper_comparison:
         montecarlo="results/montecarlo/dr_jump.csv",
         code=script_code("paper_comparison.py"),
     output:
-        table1=report("results/report/table1_vs_paper.csv", category=REPORT["stats"], caption="../report/table1_vs_paper.rst"),
-        table2=report("results/report/table2_vs_paper.csv", category=REPORT["stats"], caption="../report/table2_vs_paper.rst"),
-        ttests=report("results/report/ttests_vs_paper.csv", category=REPORT["stats"], caption="../report/ttests_vs_paper.rst"),
-        montecarlo=report("results/report/montecarlo_vs_paper.csv", category=REPORT["montecarlo"],
-                          caption="../report/montecarlo_vs_paper.rst"),
+        table1=report(
+            "results/report/table1_vs_paper.csv", category=REPORT["stats"], caption="../report/table1_vs_paper.rst"
+        ),
+        table2=report(
+            "results/report/table2_vs_paper.csv", category=REPORT["stats"], caption="../report/table2_vs_paper.rst"
+        ),
+        ttests=report(
+            "results/report/ttests_vs_paper.csv", category=REPORT["stats"], caption="../report/ttests_vs_paper.rst"
+        ),
+        montecarlo=report(
+            "results/report/montecarlo_vs_paper.csv",
+            category=REPORT["montecarlo"],
+            caption="../report/montecarlo_vs_paper.rst",
+        ),
     log:
         "logs/report/paper_comparison.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/paper_comparison.py"
 
@@ -31,21 +42,30 @@ rule report_figures:
         jumps="results/simulation/jumps.csv",
         code=script_code("report_figures.py"),
     output:
-        dr_by_condition=report("results/figures/report/dr_by_condition.png", category=REPORT["stats"],
-                               caption="../report/dr_by_condition.rst"),
-        predicted_vs_observed=report("results/figures/report/predicted_vs_observed.png", category=REPORT["simulation"],
-                                     caption="../report/predicted_vs_observed.rst"),
-        locking_sketch=report("results/figures/report/locking_sketch.png", category=REPORT["simulation"],
-                              caption="../report/locking_sketch.rst"),
+        dr_by_condition=report(
+            "results/figures/report/dr_by_condition.png",
+            category=REPORT["stats"],
+            caption="../report/dr_by_condition.rst",
+        ),
+        predicted_vs_observed=report(
+            "results/figures/report/predicted_vs_observed.png",
+            category=REPORT["simulation"],
+            caption="../report/predicted_vs_observed.rst",
+        ),
+        locking_sketch=report(
+            "results/figures/report/locking_sketch.png",
+            category=REPORT["simulation"],
+            caption="../report/locking_sketch.rst",
+        ),
     log:
         "logs/report/report_figures.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/report_figures.py"
 
 
-ALL_TARGETS.extend(
-    list(rules.paper_comparison.output) + list(rules.report_figures.output)
-)
+ALL_TARGETS.extend(list(rules.paper_comparison.output) + list(rules.report_figures.output))
 
 # Everything the other stages make; provenance is refreshed whenever any of it changes,
 # or when the commit or the configuration changes (params trigger).
@@ -59,11 +79,13 @@ rule provenance:
         code=script_code("provenance.py"),
     output:
         report("results/provenance.json", category=REPORT["provenance"], caption="../report/provenance.rst"),
+    log:
+        "logs/report/provenance.log",
+    conda:
+        CONDA_ENV
     params:
         config_sha256=config_hash(config),
         git=str(git_state(workflow.basedir)),
-    log:
-        "logs/report/provenance.log",
     script:
         "../scripts/provenance.py"
 

@@ -4,11 +4,18 @@
 
 GLIDES_CSV = "results/glides/all.csv"
 STATS_OUTPUTS = [
-    "results/stats/table1.csv", "results/stats/table1.md", "results/stats/ttests.csv",
-    "results/stats/lme.csv", "results/stats/model_selection.csv", "results/stats/lme_fit.csv",
+    "results/stats/table1.csv",
+    "results/stats/table1.md",
+    "results/stats/ttests.csv",
+    "results/stats/lme.csv",
+    "results/stats/model_selection.csv",
+    "results/stats/lme_fit.csv",
 ]
-MONTECARLO_OUTPUTS = ["results/montecarlo/dr_jump.csv", "results/montecarlo/dr_sweep.csv",
-                      "results/montecarlo/dr_sweep.png"]
+MONTECARLO_OUTPUTS = [
+    "results/montecarlo/dr_jump.csv",
+    "results/montecarlo/dr_sweep.csv",
+    "results/montecarlo/dr_sweep.png",
+]
 
 ALL_TARGETS.extend(MONTECARLO_OUTPUTS + STATS_OUTPUTS)
 
@@ -20,10 +27,12 @@ rule stats_table1:
     output:
         csv="results/stats/table1.csv",
         md="results/stats/table1.md",
-    params:
-        stats=config["stats"],
     log:
         "logs/stats/table1.log",
+    conda:
+        CONDA_ENV
+    params:
+        stats=config["stats"],
     script:
         "../scripts/stats_table1.py"
 
@@ -34,10 +43,12 @@ rule stats_ttests:
         code=script_code("stats_ttests.py"),
     output:
         report("results/stats/ttests.csv", category=REPORT["stats"], caption="../report/ttests.rst"),
-    params:
-        stats=config["stats"],
     log:
         "logs/stats/ttests.log",
+    conda:
+        CONDA_ENV
+    params:
+        stats=config["stats"],
     script:
         "../scripts/stats_ttests.py"
 
@@ -48,13 +59,16 @@ rule stats_lme:
         code=script_code("stats_lme.py"),
     output:
         lme="results/stats/lme.csv",
-        selection=report("results/stats/model_selection.csv", category=REPORT["stats"],
-                         caption="../report/model_selection.rst"),
+        selection=report(
+            "results/stats/model_selection.csv", category=REPORT["stats"], caption="../report/model_selection.rst"
+        ),
         fit="results/stats/lme_fit.csv",
-    params:
-        stats=config["stats"],
     log:
         "logs/stats/lme.log",
+    conda:
+        CONDA_ENV
+    params:
+        stats=config["stats"],
     script:
         "../scripts/stats_lme.py"
 
@@ -64,10 +78,12 @@ rule montecarlo_dr:
         code=script_code("montecarlo_dr.py"),
     output:
         "results/montecarlo/dr_jump.csv",
-    params:
-        montecarlo=config["montecarlo"],
     log:
         "logs/stats/montecarlo_dr.log",
+    conda:
+        CONDA_ENV
+    params:
+        montecarlo=config["montecarlo"],
     script:
         "../scripts/montecarlo_dr.py"
 
@@ -79,9 +95,11 @@ rule montecarlo_sweep:
     output:
         csv="results/montecarlo/dr_sweep.csv",
         png=report("results/montecarlo/dr_sweep.png", category=REPORT["montecarlo"], caption="../report/dr_sweep.rst"),
-    params:
-        montecarlo=config["montecarlo"],
     log:
         "logs/stats/montecarlo_sweep.log",
+    conda:
+        CONDA_ENV
+    params:
+        montecarlo=config["montecarlo"],
     script:
         "../scripts/montecarlo_sweep.py"

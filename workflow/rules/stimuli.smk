@@ -10,10 +10,12 @@ rule stimuli:
         manifest="stimuli/manifest.csv",
         wavs=expand("stimuli/glides/glide_{direction}_{speed}.wav", direction=["fall", "rise"], speed=["fast", "slow"])
         + expand("stimuli/cues/cue_{vowel}_{direction}.wav", vowel=["a", "i"], direction=["fall", "rise"]),
-    params:
-        stimuli=config["stimuli"],
     log:
         "logs/stimuli/stimuli.log",
+    conda:
+        CONDA_ENV
+    params:
+        stimuli=config["stimuli"],
     script:
         "../scripts/stimuli.py"
 
@@ -23,12 +25,14 @@ rule trial_list:
         code=script_code("trial_list.py"),
     output:
         "stimuli/trial_lists/{subject}.csv",
+    log:
+        "logs/stimuli/trial_list_{subject}.log",
+    conda:
+        CONDA_ENV
     params:
         n_blocks=lambda w: int(SUBJECTS.loc[w.subject, "n_blocks"]),
         seed=lambda w: subject_seed_of(w.subject),
         trials=config["trials"],
-    log:
-        "logs/stimuli/trial_list_{subject}.log",
     script:
         "../scripts/trial_list.py"
 
@@ -41,11 +45,13 @@ rule session_playback:
     output:
         wav="stimuli/sessions/{subject}.wav",
         schedule="stimuli/sessions/{subject}.csv",
+    log:
+        "logs/stimuli/session_{subject}.log",
+    conda:
+        CONDA_ENV
     params:
         stimuli=config["stimuli"],
         session=config["session"],
-    log:
-        "logs/stimuli/session_{subject}.log",
     script:
         "../scripts/session_playback.py"
 
@@ -56,18 +62,29 @@ rule stimuli_figures:
         trial_lists=expand("stimuli/trial_lists/{subject}.csv", subject=TRIAL_LIST_SUBJECTS),
         code=script_code("stimuli_figures.py"),
     output:
-        glides=report("results/figures/stimuli/reference_glides.png", category=REPORT["stimuli"],
-                      caption="../report/reference_glides.rst"),
-        summary=report("results/stimuli/trial_list_summary.csv", category=REPORT["stimuli"],
-                       caption="../report/trial_list_summary.rst"),
-        counts=report("results/stimuli/condition_counts.csv", category=REPORT["stimuli"],
-                      caption="../report/condition_counts.rst"),
+        glides=report(
+            "results/figures/stimuli/reference_glides.png",
+            category=REPORT["stimuli"],
+            caption="../report/reference_glides.rst",
+        ),
+        summary=report(
+            "results/stimuli/trial_list_summary.csv",
+            category=REPORT["stimuli"],
+            caption="../report/trial_list_summary.rst",
+        ),
+        counts=report(
+            "results/stimuli/condition_counts.csv",
+            category=REPORT["stimuli"],
+            caption="../report/condition_counts.rst",
+        ),
+    log:
+        "logs/stimuli/stimuli_figures.log",
+    conda:
+        CONDA_ENV
     params:
         stimuli=config["stimuli"],
         trials=config["trials"],
         subjects=TRIAL_LIST_SUBJECTS,
-    log:
-        "logs/stimuli/stimuli_figures.log",
     script:
         "../scripts/stimuli_figures.py"
 
@@ -86,7 +103,7 @@ ALL_TARGETS.extend(STIMULI_TARGETS)
 
 
 rule stage_stimuli:
-    # `snakemake --cores 2 stage_stimuli` makes (or updates) this stage only.
-    localrule: True
     input:
         STIMULI_TARGETS,
+    # `snakemake --cores 2 stage_stimuli` makes (or updates) this stage only.
+    localrule: True

@@ -19,14 +19,16 @@ rule synthesize_subject:
         truth=f"{SYNTHETIC_DIR}/{{subject}}/truth.csv",
         truth_trials=f"{SYNTHETIC_DIR}/{{subject}}/truth_trials.csv",
         subject=f"{SYNTHETIC_DIR}/{{subject}}/subject.json",
+    log:
+        "logs/synthetic/{subject}.log",
     wildcard_constraints:
         subject="|".join(re.escape(s) for s in SYNTHETIC_SUBJECTS) or "(?!)",
+    conda:
+        CONDA_ENV
     params:
         profile=lambda w: SUBJECTS.loc[w.subject, "synthetic"],
         seed=lambda w: subject_seed_of(w.subject),
         config={k: config[k] for k in ("stimuli", "session", "synthetic")},
-    log:
-        "logs/synthetic/{subject}.log",
     script:
         "../scripts/synthesize_subject.py"
 
@@ -36,7 +38,7 @@ ALL_TARGETS.extend(SYNTHETIC_TARGETS)
 
 
 rule stage_synthetic:
-    # `snakemake --cores 2 stage_synthetic` makes (or updates) the synthetic cohort only.
-    localrule: True
     input:
         SYNTHETIC_TARGETS,
+    # `snakemake --cores 2 stage_synthetic` makes (or updates) the synthetic cohort only.
+    localrule: True
