@@ -89,7 +89,7 @@ recordings:
   min_sample_rate_hz: 16000
 
 # >>> synthetic config
-# The synthetic cohort (issue 3): virtual subjects who imitate the reference glides,
+# The synthetic cohort (the default data): virtual subjects who imitate the reference glides,
 # synthesised by a source-filter model (results/synthetic/recordings/{subject}/ in the
 # recordings contract, with the true f0 in truth.csv). Unless a paper section is named,
 # every value is a project choice that makes the cohort look like the paper's data
@@ -313,7 +313,7 @@ analysis:
 # <<< analysis config
 
 # >>> stats config
-# Statistics stage (issue 4; paper, "Quantification of the jumping pattern", "Data
+# Statistics stage (paper, "Quantification of the jumping pattern", "Data
 # analysis", "Results"): Table 1, t-tests, mixed model, on the glides of
 # results/glides/all.csv with included = True.
 stats:

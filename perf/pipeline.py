@@ -1,4 +1,4 @@
-"""Whole-pipeline speed on the default cohort (issue: "Speed of the whole pipeline").
+"""Whole-pipeline speed on the default cohort: full reproduction, no-op rerun, one new subject.
 
 Measures, in a fresh clone of the current commit (its own package on PYTHONPATH):
 
