@@ -113,6 +113,8 @@ def _module_level_import(node: ast.AST, module: str | None, is_package: bool, re
         for alias, request in zip([a for a in node.names if _in_package(a.name)], requests):
             local = alias.asname or alias.name.split(".")[0]
             reading.bindings.setdefault(local, []).append(request)
+    elif requests and requests[0][1] is None:
+        reading.top.append(requests[0])  # `from x import *`: every name of x may be used
     elif requests:
         origin = requests[0][0]
         for alias in node.names:

@@ -57,6 +57,7 @@ FAKE_PACKAGE = {
     "c.py": "C = 1\n",
     "d.py": "def d():\n    from . import e\n    return e.E\n",
     "e.py": "E = 1\n",
+    "star.py": "from .d import *\n",
     "stage.py": '''
         import logging
         from .d import d
@@ -85,6 +86,7 @@ SCRIPTS_AND_LOADED = {
     "from modallock.d import d\nd()\n": {"__init__", "d", "e"},
     "from modallock import Heavy\nHeavy()\n": {"__init__", "heavy"},
     "import modallock.stage\n": {"__init__", "stage", "a", "b", "c", "d", "e"},
+    "from modallock.star import d\nd()\n": {"__init__", "star", "d", "e"},
 }
 
 

@@ -40,3 +40,17 @@ def test_conda_environment_lists_the_same_packages_as_pyproject():
     python = next(d for d in env["dependencies"] if isinstance(d, str) and d.startswith("python="))
     requires = tomllib.loads((PROJECT / "pyproject.toml").read_text())["project"]["requires-python"]
     assert requires == ">=3.11" and python == "python=3.11"
+
+
+def test_ci_runs_the_readme_commands():
+    """.ci/run proves the README's first command in a fresh environment (with --report) and
+    ends with the README's test command, exactly as the README gives it."""
+    readme = (PROJECT / "README.md").read_text()
+    block = re.search(r"```bash\n(.*?)```", readme, re.S).group(1)
+    commands = [line for line in block.splitlines() if line and not line.startswith("#")]
+    install_and_run, install_and_test = commands[:2]
+    assert install_and_run == "python3 -m pip install -e . && snakemake --cores 2"
+    ci = [line for line in (PROJECT / ".ci" / "run").read_text().splitlines() if line and not line.startswith("#")]
+    assert ci[-1] == install_and_test
+    assert any(re.search(r'venv/bin/python" -m pip install --quiet -e \.$', line) for line in ci)
+    assert any(line.strip().startswith("snakemake --report") for line in ci)
