@@ -1,15 +1,21 @@
 """modallock: the glide experiment of Aalto, Malinen & Vainio, from stimulus to statistics.
 
-Subpackages and modules (one per stage of the workflow):
+One subpackage per stage of the workflow, each with a rule-facing ``stage`` module of
+file-to-file steps that the workflow's scripts call:
 
-- :mod:`modallock.stimuli`, :mod:`modallock.trials`, :mod:`modallock.session` -- what is
-  played to a subject (stage 1);
+- :mod:`modallock.stimuli` -- what is played to a subject: glides, cues, trial lists, session;
+- :mod:`modallock.synthetic` -- the synthetic cohort (the default data);
+- :mod:`modallock.analysis` -- recordings to f0, glides, DR, exclusions, qualification;
+- :mod:`modallock.stats` -- Table 1, t-tests, mixed model, the DR Monte Carlo;
 - :mod:`modallock.simulator` -- the coupled vocal fold / flow / Webster tract model;
-- :mod:`modallock.synthetic`, :mod:`modallock.analysis`, :mod:`modallock.dr` -- the
-  synthetic cohort and the glide analysis chain;
-- :mod:`modallock.stats` -- Table 1, t-tests, mixed model, the DR Monte Carlo.
+- :mod:`modallock.report` -- the paper's numbers beside the project's, provenance.
 
-Importing the package is cheap: the Snakefile imports it to locate module sources.
+Shared modules: :mod:`~modallock.config`, :mod:`~modallock.sheets` (the subjects sheet),
+:mod:`~modallock.design` (conditions and labels), :mod:`~modallock.dr` (the Duration Ratio),
+:mod:`~modallock.smk` (the scripts' logging) and :mod:`~modallock.codeinputs` (the rules'
+code inputs, read when the workflow is parsed).
+
+Importing the package is cheap: the workflow imports it when it is parsed.
 """
 
 __version__ = "0.1.0"

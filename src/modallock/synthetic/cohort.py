@@ -8,7 +8,7 @@
     during cues and pauses, the voice during each glide window.
 ``trials.csv``
     ``trial, vowel, direction, speed, glide_onset_s``: exactly
-    :func:`modallock.session.schedule` (the recordings contract).
+    :func:`modallock.stimuli.session.schedule` (the recordings contract).
 ``truth.csv``
     ``trial, time_s, f0_hz``: the true f0 (Hz) every ``truth_step_s`` from each trial's
     glide onset (s) to the reference glide's end + ``truth_extent_s``; empty where the
