@@ -3,21 +3,27 @@
 # define the default target. The logic is in the package under src/modallock.
 from snakemake.utils import min_version
 
-min_version("9.0")
-
-configfile: "config/config.yaml"
 # keys written twice, the schema (config/schema.yaml; keys named), relations between values
 from modallock.config import check_config, check_config_files
 
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
 check_config_files(workflow.configfiles)
 check_config(config, f"{workflow.basedir}/config/schema.yaml")
 
+
 report: "workflow/report/workflow.rst"
+
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/stimuli.smk"
-for _stage in STAGES:
-    include: f"workflow/rules/{_stage}.smk"
+include: "workflow/rules/synthetic.smk"
+include: "workflow/rules/analysis.smk"
+include: "workflow/rules/stats.smk"
+include: "workflow/rules/simulation.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:

@@ -12,8 +12,8 @@ from modallock.analysis.alignment import align_subject
 from modallock.analysis.layout import RecordingError
 from modallock.analysis.subject import analyse_subject
 from modallock.design import CONDITIONS
-from modallock.session import schedule, session_playback
-from modallock.stimuli import GlideSpec, cue, reference_glide
+from modallock.stimuli.session import schedule, session_playback
+from modallock.stimuli.sounds import GlideSpec, cue, reference_glide
 
 from ..conftest import PROJECT, deep_update
 from .conftest import true_f0, voice

@@ -5,49 +5,55 @@
 
 rule stimuli:
     input:
-        code=script_code("make_stimuli.py"),
+        code=script_code("stimuli.py"),
     output:
         manifest="stimuli/manifest.csv",
         wavs=expand("stimuli/glides/glide_{direction}_{speed}.wav", direction=["fall", "rise"], speed=["fast", "slow"])
         + expand("stimuli/cues/cue_{vowel}_{direction}.wav", vowel=["a", "i"], direction=["fall", "rise"]),
-    params:
-        stimuli=config["stimuli"],
     log:
         "logs/stimuli/stimuli.log",
+    conda:
+        CONDA_ENV
+    params:
+        stimuli=config["stimuli"],
     script:
-        "../scripts/make_stimuli.py"
+        "../scripts/stimuli.py"
 
 
 rule trial_list:
     input:
-        code=script_code("make_trial_list.py"),
+        code=script_code("trial_list.py"),
     output:
         "stimuli/trial_lists/{subject}.csv",
+    log:
+        "logs/stimuli/trial_list_{subject}.log",
+    conda:
+        CONDA_ENV
     params:
         n_blocks=lambda w: int(SUBJECTS.loc[w.subject, "n_blocks"]),
         seed=lambda w: subject_seed_of(w.subject),
         trials=config["trials"],
-    log:
-        "logs/stimuli/trial_list_{subject}.log",
     script:
-        "../scripts/make_trial_list.py"
+        "../scripts/trial_list.py"
 
 
 rule session_playback:
     input:
         manifest="stimuli/manifest.csv",
         trial_list="stimuli/trial_lists/{subject}.csv",
-        code=script_code("make_session.py"),
+        code=script_code("session_playback.py"),
     output:
         wav="stimuli/sessions/{subject}.wav",
         schedule="stimuli/sessions/{subject}.csv",
+    log:
+        "logs/stimuli/session_{subject}.log",
+    conda:
+        CONDA_ENV
     params:
         stimuli=config["stimuli"],
         session=config["session"],
-    log:
-        "logs/stimuli/session_{subject}.log",
     script:
-        "../scripts/make_session.py"
+        "../scripts/session_playback.py"
 
 
 rule stimuli_figures:
@@ -56,18 +62,29 @@ rule stimuli_figures:
         trial_lists=expand("stimuli/trial_lists/{subject}.csv", subject=TRIAL_LIST_SUBJECTS),
         code=script_code("stimuli_figures.py"),
     output:
-        glides=report("results/figures/stimuli/reference_glides.png", category="1. Stimuli",
-                      caption="../report/reference_glides.rst"),
-        summary=report("results/stimuli/trial_list_summary.csv", category="1. Stimuli",
-                       caption="../report/trial_list_summary.rst"),
-        counts=report("results/stimuli/condition_counts.csv", category="1. Stimuli",
-                      caption="../report/condition_counts.rst"),
+        glides=report(
+            "results/figures/stimuli/reference_glides.png",
+            category=REPORT["stimuli"],
+            caption="../report/reference_glides.rst",
+        ),
+        summary=report(
+            "results/stimuli/trial_list_summary.csv",
+            category=REPORT["stimuli"],
+            caption="../report/trial_list_summary.rst",
+        ),
+        counts=report(
+            "results/stimuli/condition_counts.csv",
+            category=REPORT["stimuli"],
+            caption="../report/condition_counts.rst",
+        ),
+    log:
+        "logs/stimuli/stimuli_figures.log",
+    conda:
+        CONDA_ENV
     params:
         stimuli=config["stimuli"],
         trials=config["trials"],
         subjects=TRIAL_LIST_SUBJECTS,
-    log:
-        "logs/stimuli/stimuli_figures.log",
     script:
         "../scripts/stimuli_figures.py"
 
@@ -86,7 +103,7 @@ ALL_TARGETS.extend(STIMULI_TARGETS)
 
 
 rule stage_stimuli:
-    # `snakemake --cores 2 stage_stimuli` makes (or updates) this stage only.
-    localrule: True
     input:
         STIMULI_TARGETS,
+    # `snakemake --cores 2 stage_stimuli` makes (or updates) this stage only.
+    localrule: True

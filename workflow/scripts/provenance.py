@@ -1,11 +1,7 @@
 """Rule `provenance`: results/provenance.json."""
-import json
-
-from modallock.provenance import collect
+from modallock.report.stage import run_provenance
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:
-    record = collect(snakemake.config, directory=snakemake.params.project_dir)
-    with open(snakemake.output[0], "w") as fh:
-        json.dump(record, fh, indent=2)
-    log.info("provenance: %s", record["git"])
+with script_log(snakemake):
+    # the git state of the checkout this script belongs to
+    run_provenance(snakemake.config, snakemake.scriptdir, snakemake.input.lock, snakemake.output[0])

@@ -43,7 +43,7 @@ import pandas as pd
 import soundfile as sf
 from scipy import signal, stats
 
-from ..stimuli import GlideSpec
+from ..stimuli.sounds import GlideSpec
 from .layout import RecordingError, session_folders
 from .recordings import SESSION_FILE, TRIALS_FILE, Recording, _wav_info, read_trials
 

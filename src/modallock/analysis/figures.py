@@ -11,7 +11,7 @@ import pandas as pd
 
 from ..design import IPA
 from ..dr import critical_frequencies
-from ..stimuli import GlideSpec
+from ..stimuli.sounds import GlideSpec
 
 
 def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cfg: dict, analysis_cfg: dict,

@@ -31,7 +31,7 @@ import pandas as pd
 
 from .. import dr as drmod
 from ..design import CONDITIONS
-from ..stimuli import GlideSpec
+from ..stimuli.sounds import GlideSpec
 
 GLIDE_COLUMNS = ("subject", "session", "trial", "vowel", "direction", "speed", "full", "excluded", "exclusion_reason",
                  "qualified", "included", "t_A", "t_B", "t_a", "t_b", "dr")

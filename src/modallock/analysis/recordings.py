@@ -23,7 +23,7 @@ import soundfile as sf
 
 from ..design import LEVELS
 from ..sheets import check_columns
-from ..stimuli import GlideSpec
+from ..stimuli.sounds import GlideSpec
 from .layout import (  # noqa: F401 (re-exported: the contract's names live in one place)
     RESERVED_IDS,
     SESSION_FILE,

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..stimuli import GlideSpec
+from ..stimuli.sounds import GlideSpec
 from .layout import RecordingError
 
 SCHEDULE_FLAGS = ("onset", "direction", "speed")

@@ -73,8 +73,8 @@ def memory(minutes: float, config: dict, folder: Path) -> None:
 def alignment(config: dict, repeats: int) -> None:
     sys.path.insert(0, str(ROOT))
     from tests.analysis.test_alignment import ORDER, make_recording  # the tests' synthetic session
-    from modallock.session import schedule, session_playback
-    from modallock.stimuli import GlideSpec, cue, reference_glide
+    from modallock.stimuli.session import schedule, session_playback
+    from modallock.stimuli.sounds import GlideSpec, cue, reference_glide
 
     fs = 16000
     stimuli_cfg = {**config["stimuli"], "sample_rate_hz": fs}
