@@ -25,16 +25,7 @@ def test_the_rule_files_import_the_package_at_parse_time():
     assert "modallock.codeinputs" in found["common.smk"] and "modallock.report.provenance" in found["report.smk"]
 
 
-@pytest.mark.parametrize(
-    "rule_file",
-    [
-        pytest.param(f, marks=pytest.mark.xfail(reason="modallock.analysis loads numba and parselmouth on import "
-                                                       "until the analysis stage's lazy imports are merged"))
-        if f.name == "analysis.smk" else f
-        for f in RULE_FILES
-    ],
-    ids=lambda f: f.name,
-)
+@pytest.mark.parametrize("rule_file", RULE_FILES, ids=lambda f: f.name)
 def test_parse_time_imports_load_no_heavy_library(rule_file):
     modules = parse_time_modules(rule_file)
     # what Snakemake itself has loaded by the time it parses, then the rule file's imports

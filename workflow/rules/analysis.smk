@@ -101,7 +101,7 @@ rule glide_figure:
         glides="results/glides/{subject}.csv",
         code=script_code("glide_figure.py"),
     output:
-        report("results/figures/glides/{subject}.png", category="2. Subjects", subcategory="{subject}",
+        report("results/figures/glides/{subject}.png", category=REPORT["subjects"], subcategory="{subject}",
                caption="../report/subject_glides.rst"),
     wildcard_constraints:
         subject=ANALYSIS_SUBJECT_RE,
@@ -122,9 +122,9 @@ rule analysis_aggregate:
         code=script_code("analysis_aggregate.py"),
     output:
         glides="results/glides/all.csv",
-        subjects=report("results/subjects.csv", category="2. Subjects", subcategory="all subjects",
+        subjects=report("results/subjects.csv", category=REPORT["subjects"], subcategory="all subjects",
                         caption="../report/subjects.rst"),
-        summary=report("results/glides/summary.csv", category="2. Subjects", subcategory="all subjects",
+        summary=report("results/glides/summary.csv", category=REPORT["subjects"], subcategory="all subjects",
                        caption="../report/glide_summary.rst"),
     params:
         # the sheet's content: an edit reruns this job (and the statistics), whatever its time stamp

@@ -12,7 +12,9 @@ from modallock.sheets import read_subjects
 
 # A run killed with kill -9 leaves its lock: remove it when no other Snakemake works here,
 # so that the next run simply carries on (the profile's rerun-incomplete redoes the job).
-if clear_stale_locks():
+# Only the main process decides: a cluster job parses the workflow too, on a node that
+# cannot see the main run's process.
+if workflow.is_main_process and clear_stale_locks():
     logger.warning("removed the lock left by an interrupted run (no other Snakemake process works in this "
                    "directory); its unfinished jobs are run again")
 
