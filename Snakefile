@@ -15,6 +15,20 @@ include: "workflow/rules/stimuli.smk"
 for _stage in STAGES:
     include: f"workflow/rules/{_stage}.smk"
 
+# On a cluster these run in the main Snakemake process, not as Slurm jobs: each takes about a
+# second (aggregates, tables, provenance, jumps, predicted DR, stimuli figures, session
+# playback), less than a Slurm job needs to start (docs/cluster.md).
+localrules:
+    analysis_aggregate,
+    stats_table1,
+    stats_ttests,
+    paper_comparison,
+    provenance,
+    simulation_jumps,
+    simulation_predicted_dr,
+    stimuli_figures,
+    session_playback,
+
 
 rule all:
     default_target: True

@@ -1,7 +1,8 @@
-# Run the same workflow on a SLURM cluster:
-#   pip install snakemake-executor-plugin-slurm
+# Run the same workflow on a Slurm cluster (docs/cluster.md): from the checkout, with the
+# environment on the shared filesystem installed from this checkout,
+#   python3 -m pip install -e ".[cluster]"
 #   snakemake --workflow-profile profiles/slurm
-# Adjust slurm_partition / slurm_account below to your cluster.
+# Set slurm_partition (and slurm_account, unless your user has a default account) below.
 executor: slurm
 jobs: 50
 latency-wait: 60
@@ -9,22 +10,44 @@ printshellcmds: false
 keep-going: true
 rerun-incomplete: true
 rerun-triggers: [mtime, params, input, code]
+
+# How the executor learns that a job has finished. `sacct` needs job accounting (slurmdbd);
+# on a cluster without it (`sacct` prints "Slurm accounting storage is disabled") a run with
+# sacct never ends: set `squeue` (it needs MinJobAge >= 3 x the interval below; `scontrol show
+# config | grep MinJobAge`, Slurm's default is 300 s).
+slurm-status-command: sacct
+# Seconds between status checks while jobs finish (the executor's default is 40 s; every stage
+# of the workflow waits up to this long before the next is submitted). One sacct/squeue call per
+# check for the whole run, backing off by 10 s per check up to 180 s while nothing finishes.
+slurm-init-seconds-before-status-checks: 10
+# Slurm's own job logs (stdout/stderr of each job), kept also for jobs that succeed.
+slurm-logdir: logs/slurm
+slurm-keep-successful-logs: true
+
+# One Slurm job per subject: its trial list, synthetic session, analysis and figure run one
+# after the other in a single allocation (a Slurm job costs several seconds to start).
+groups:
+  - trial_list=subject
+  - synthesize_subject=subject
+  - analyse_subject=subject
+  - glide_figure=subject
+
+# Sizes from the benchmark files of a run of the default target (benchmarks/<rule>/*.tsv,
+# max_rss in MB and wall seconds, docs/cluster.md): every job of the default target peaks
+# under 500 MB and 20 s. The requests leave 2x headroom on memory; runtime is in minutes.
 default-resources:
   slurm_partition: "main"
-  runtime: 20        # minutes
-  mem_mb: 2000
+  # slurm_account: "my_project"
+  runtime: 10
+  mem_mb: 1000
   cpus_per_task: 1
 set-resources:
-  # the simulator's glides are the heavy jobs (numba-compiled 20 µs loop)
+  # the simulator's glides (numba-compiled 20 µs loop): peak 490 MB, 9 s; the slow glides are
+  # the longest and grow with simulator.glides
   simulate_glide:
     runtime: 30
-    mem_mb: 4000
   simulate_predicted:
     runtime: 30
-    mem_mb: 4000
-  analyse_subject:
-    runtime: 20
-    mem_mb: 4000
+  # Monte Carlo of the Duration Ratio: peak 180 MB, 1.3 s at config.montecarlo's draws
   montecarlo_dr:
     runtime: 15
-    mem_mb: 8000

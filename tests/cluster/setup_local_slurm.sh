@@ -65,6 +65,11 @@ if [[ ${#missing[@]} -gt 0 ]]; then
         || impossible "apt-get install ${missing[*]} failed (see /tmp/setup_local_slurm.apt.log)"
 fi
 
+# never overwrite the configuration of a real cluster
+if [[ -f "$CONF/slurm.conf" ]] && ! head -1 "$CONF/slurm.conf" | grep -q "setup_local_slurm.sh"; then
+    impossible "$CONF/slurm.conf exists and was not written by this script (a real cluster's is left alone)"
+fi
+
 mkdir -p "$CONF" "$RUN" "$LOGDIR" /var/spool/slurmctld /var/spool/slurmd /run/munge /run/mysqld
 chown slurm:slurm "$RUN" "$LOGDIR" /var/spool/slurmctld
 chown munge:munge /run/munge
@@ -114,6 +119,8 @@ SchedulerType=sched/backfill
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
+# jobs run at the nice value of the process that submitted them (nice -n 10 snakemake ...)
+PropagatePrioProcess=1
 # finished jobs stay visible to squeue for 5 min (the executor's squeue status command needs it)
 MinJobAge=300
 $ACCOUNTING_LINES

@@ -52,6 +52,7 @@ rule analyse_subject:
         recordings=config["recordings"],
         stimuli=config["stimuli"],
         analysis=ANALYSIS_CONFIG,
+    benchmark: "benchmarks/analyse_subject/{subject}.tsv"
     log:
         "logs/analysis/analyse_{subject}.log",
     script:

@@ -39,6 +39,7 @@ rule simulate_glide:
         glide="|".join(SIM_GLIDES),
     params:
         sim=SIM,
+    benchmark: "benchmarks/simulate_glide/{glide}.tsv"
     log:
         "logs/simulation/glide_{glide}.log",
     script:
@@ -57,6 +58,7 @@ rule simulate_predicted:
     params:
         sim=SIM,
         stimuli=config["stimuli"],
+    benchmark: "benchmarks/simulate_predicted/{vowel}.tsv"
     log:
         "logs/simulation/predicted_{vowel}.log",
     script:

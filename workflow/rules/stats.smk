@@ -66,6 +66,7 @@ rule montecarlo_dr:
         "results/montecarlo/dr_jump.csv",
     params:
         montecarlo=config["montecarlo"],
+    benchmark: "benchmarks/montecarlo_dr/all.tsv"
     log:
         "logs/stats/montecarlo_dr.log",
     script:

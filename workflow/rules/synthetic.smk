@@ -25,6 +25,7 @@ rule synthesize_subject:
         profile=lambda w: SUBJECTS.loc[w.subject, "synthetic"],
         seed=lambda w: subject_seed_of(w.subject),
         config={k: config[k] for k in ("stimuli", "session", "synthetic")},
+    benchmark: "benchmarks/synthesize_subject/{subject}.tsv"
     log:
         "logs/synthetic/{subject}.log",
     script:

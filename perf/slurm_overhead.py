@@ -1,0 +1,134 @@
+"""Cluster overhead: the whole default target under the Slurm profile vs ``--cores 2`` locally.
+
+On a machine with the local one-node Slurm of ``tests/cluster/setup_local_slurm.sh`` (run it
+first, as root), for each repeat two fresh copies of the workflow (Snakefile, config, workflow,
+profiles, src; each runs its own ``src``) are made and run back to back:
+
+- ``snakemake --cores 2`` (the default profile), and
+- ``snakemake --workflow-profile profiles/slurm`` (every non-local job is a Slurm job on the
+  same machine, whose node has as many CPUs as the machine),
+
+each under ``timeout -k``. Prints one ``name=value`` line per figure: exit codes, whether all
+of ``results/`` is byte-identical between the two (``provenance.json`` without its
+``created_utc``), wall times, their ratio, the number of Slurm jobs and the load average
+before each run; then the medians over the repeats. The order alternates between repeats so
+that a drift of the machine's load does not always favour the same run. Must hold: exit 0 for
+both, identical outputs, ratio within 2.
+
+Usage: ``python perf/slurm_overhead.py [--repeats 2] [--keep] [--timeout 1500]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+PROJECT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(PROJECT / "src"))
+
+from modallock.reproduce import differing_outputs, output_files  # noqa: E402
+
+WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src")
+#: the bound of the issue: the Slurm run within this factor of the local run's wall time
+MAX_RATIO = 2.0
+
+
+def copy_workflow(root: Path) -> Path:
+    """A fresh copy of the workflow at ``root`` (as tests/conftest.py's WorkflowCopy makes)."""
+    root.mkdir(parents=True)
+    for part in WORKFLOW_PARTS:
+        src = PROJECT / part
+        if src.is_dir():
+            shutil.copytree(src, root / part, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+        else:
+            shutil.copy2(src, root / part)
+    for folder in ("stimuli", "recordings", "results", "logs"):
+        (root / folder).mkdir()
+    return root
+
+
+def run(copy: Path, args: list[str], timeout_s: int) -> tuple[int, float]:
+    """Run snakemake ARGS in ``copy`` under ``timeout -k``; return (exit code, wall seconds)."""
+    # timeout -k: plain SIGTERM makes Snakemake wait for its running jobs
+    cmd = ["timeout", "-k", "30", str(timeout_s), sys.executable, "-m", "snakemake", *args]
+    env = {**os.environ, "PYTHONPATH": str(copy / "src")}
+    log = (copy / "snakemake.out").open("w")
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, cwd=copy, env=env, stdout=log, stderr=subprocess.STDOUT)
+    wall = time.perf_counter() - start
+    log.close()
+    return proc.returncode, wall
+
+
+def slurm_ready() -> str | None:
+    """None if the local Slurm's node is up, else why not."""
+    if shutil.which("sinfo") is None:
+        return "no sinfo: run `sudo tests/cluster/setup_local_slurm.sh` first"
+    proc = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True)
+    states = proc.stdout.split()
+    if proc.returncode != 0 or not any(s in ("idle", "mixed", "allocated") for s in states):
+        return f"Slurm node not up ({proc.stderr.strip() or states}): run `sudo tests/cluster/setup_local_slurm.sh`"
+    return None
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--timeout", type=int, default=1500, help="seconds per snakemake run")
+    parser.add_argument("--keep", action="store_true", help="keep the copies (path printed)")
+    args = parser.parse_args()
+
+    problem = slurm_ready()
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
+
+    root = Path(tempfile.mkdtemp(prefix="modallock-slurm-overhead-"))
+    print(f"workdir={root}")
+    print(f"cpus={os.cpu_count()}")
+    runs = {"local": ["--cores", "2"], "slurm": ["--workflow-profile", "profiles/slurm"]}
+    walls: dict[str, list[float]] = {"local": [], "slurm": []}
+    ok = True
+    for repeat in range(args.repeats):
+        order = ["local", "slurm"] if repeat % 2 == 0 else ["slurm", "local"]
+        copies = {}
+        for kind in order:
+            copies[kind] = copy_workflow(root / f"{repeat}" / kind)
+            print(f"repeat{repeat}_{kind}_load1_before={os.getloadavg()[0]:.2f}")
+            rc, wall = run(copies[kind], runs[kind], args.timeout)
+            walls[kind].append(wall)
+            print(f"repeat{repeat}_{kind}_exit={rc}")
+            print(f"repeat{repeat}_{kind}_wall_s={wall:.1f}")
+            ok &= rc == 0
+        diffs = differing_outputs(copies["local"] / "results", copies["slurm"] / "results")
+        n_files = len(output_files(copies["local"] / "results"))
+        slurm_logs = copies["slurm"] / "logs" / "slurm"
+        n_jobs = len(list(slurm_logs.rglob("*.log"))) if slurm_logs.is_dir() else 0
+        ratio = walls["slurm"][-1] / walls["local"][-1]
+        print(f"repeat{repeat}_results_files={n_files}")
+        print(f"repeat{repeat}_results_identical={not diffs}")
+        for line in diffs[:20]:
+            print(f"repeat{repeat}_difference={line}")
+        print(f"repeat{repeat}_slurm_jobs={n_jobs}")
+        print(f"repeat{repeat}_ratio={ratio:.2f}")
+        ok &= not diffs and n_files > 0
+    ratio = statistics.median(walls["slurm"]) / statistics.median(walls["local"])
+    print(f"local_wall_median_s={statistics.median(walls['local']):.1f}")
+    print(f"slurm_wall_median_s={statistics.median(walls['slurm']):.1f}")
+    print(f"ratio_of_medians={ratio:.2f}")
+    print(f"within_{MAX_RATIO:g}x={ratio <= MAX_RATIO}")
+    print(f"load1_after={os.getloadavg()[0]:.2f}")
+    if not args.keep:
+        shutil.rmtree(root)
+    return 0 if ok and ratio <= MAX_RATIO else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,150 @@
+"""The Slurm profile on a real (local, one-node) Slurm: end to end, outputs as a local run's.
+
+Needs the cluster of ``tests/cluster/setup_local_slurm.sh`` (.ci/run sets it up; as root on
+Debian 12). The tests never install anything: where that cluster is not set up they are
+skipped with the reason. Two kinds of cluster are covered:
+
+1. with job accounting (slurmdbd): the profile as shipped (status by ``sacct``), with its
+   ``slurm_account`` line set, on the tiny whole pipeline of tests/workflow/test_pipeline.py;
+   every file of ``results/`` byte-identical to a local ``--cores 2`` run;
+2. without accounting (``sacct`` fails there): the same profile with ``squeue`` as the status
+   command, on the analysis stage; again identical to the local run.
+
+Every Snakemake run is under ``timeout -k`` (plain SIGTERM makes Snakemake wait for its running
+jobs), so a run that never ends, the failure of the executor's sacct on a cluster without
+accounting, fails the test instead of hanging CI.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from modallock.reproduce import comparable_bytes, differing_outputs, output_files
+
+from ..conftest import PROJECT, WorkflowCopy
+from ..workflow.test_pipeline import tiny_pipeline
+
+pytestmark = pytest.mark.cluster
+
+SETUP = PROJECT / "tests" / "cluster" / "setup_local_slurm.sh"
+SLURM_CONF = Path("/etc/slurm/slurm.conf")
+ACCOUNT = "modallock"  # made by the setup script
+#: seconds a Snakemake run under the Slurm profile may take before it is killed
+RUN_TIMEOUT_S = 420
+
+
+def setup_cluster(accounting: str) -> None:
+    """(Re)configure the local Slurm with ``accounting`` ('slurmdbd' or 'none'); fail if it cannot."""
+    proc = subprocess.run([str(SETUP), "--accounting", accounting], capture_output=True, text=True, timeout=300)
+    if proc.returncode != 0:
+        pytest.fail(f"{SETUP.name} --accounting {accounting} failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
+
+
+@pytest.fixture(scope="module")
+def local_slurm():
+    """The local Slurm with accounting, or a skip saying why there is none."""
+    if os.geteuid() != 0:
+        pytest.skip("the local Slurm tests run as root (tests/cluster/setup_local_slurm.sh starts its daemons)")
+    if shutil.which("sbatch") is None or not SLURM_CONF.exists():
+        pytest.skip("no local Slurm: run `sudo tests/cluster/setup_local_slurm.sh` first (.ci/run does)")
+    if "setup_local_slurm.sh" not in SLURM_CONF.read_text().splitlines()[0]:
+        pytest.skip(f"{SLURM_CONF} is not the local test cluster's (a real cluster's is left alone)")
+    setup_cluster("slurmdbd")
+    yield
+    setup_cluster("slurmdbd")
+
+
+def run_snakemake(wf: WorkflowCopy, *args: str) -> subprocess.CompletedProcess:
+    cmd = ["timeout", "-k", "20", str(RUN_TIMEOUT_S), sys.executable, "-m", "snakemake", *args]
+    return subprocess.run(cmd, cwd=wf.root, env=wf.env, capture_output=True, text=True)
+
+
+def assert_ok(proc: subprocess.CompletedProcess, what: str) -> None:
+    if proc.returncode != 0:
+        timed_out = " (killed by timeout: the run did not end)" if proc.returncode in (124, 137) else ""
+        pytest.fail(f"{what} exited {proc.returncode}{timed_out}:\n{proc.stderr[-5000:]}")
+
+
+def slurm_jobs(wf: WorkflowCopy) -> dict[str, int]:
+    """Slurm jobs of a run by rule or group: the job logs kept under logs/slurm/."""
+    logs = wf.root / "logs" / "slurm"
+    counts: dict[str, int] = {}
+    for log in logs.rglob("*.log") if logs.is_dir() else []:
+        kind = log.relative_to(logs).parts[0]
+        counts[kind] = counts.get(kind, 0) + 1
+    return counts
+
+
+@pytest.fixture(scope="module")
+def local_run(tmp_path_factory, local_slurm):
+    """The tiny pipeline run locally with --cores 2 (the reference)."""
+    wf = WorkflowCopy(tmp_path_factory.mktemp("local") / "wf")
+    tiny_pipeline(wf)
+    assert_ok(run_snakemake(wf, "--cores", "2"), "the local run")
+    return wf
+
+
+def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, local_run):
+    wf = WorkflowCopy(tmp_path / "wf")
+    tiny_pipeline(wf)
+    # what docs/cluster.md tells a user to do: set the account in the profile
+    profile = wf.root / "profiles" / "slurm" / "config.yaml"
+    text = profile.read_text()
+    assert '# slurm_account: "my_project"' in text
+    profile.write_text(text.replace('# slurm_account: "my_project"', f'slurm_account: "{ACCOUNT}"'))
+
+    proc = run_snakemake(wf, "--workflow-profile", "profiles/slurm")
+    assert_ok(proc, "the run under profiles/slurm (accounting on, sacct)")
+
+    assert differing_outputs(local_run.root / "results", wf.root / "results") == []
+    assert len(output_files(wf.root / "results")) > 50
+    jobs = slurm_jobs(wf)
+    # one Slurm job per subject for its chain (trial list, synthesis, analysis, figure): 3
+    # synthetic subjects + the real subject's trial list alone
+    assert jobs.get("group_subject") == 4, jobs
+    assert not any(k.startswith(("rule_trial_list", "rule_synthesize", "rule_analyse", "rule_glide")) for k in jobs), jobs
+    # the simulator's glides (2) and predicted trajectories (2) are Slurm jobs of their own
+    assert jobs.get("rule_simulate_glide") == 2 and jobs.get("rule_simulate_predicted") == 2, jobs
+    # the sub-second rules ran in the main process
+    for local_rule in ("analysis_aggregate", "stats_table1", "provenance", "session_playback", "stimuli_figures"):
+        assert f"rule_{local_rule}" not in jobs, jobs
+    # Slurm's accounting saw the jobs, charged to the profile's account, all completed
+    sacct = subprocess.run(
+        ["sacct", "-X", "-n", "-P", "--starttime", "now-1hour", "--format=JobName,Account,State"],
+        capture_output=True, text=True, check=True,
+    ).stdout
+    run_id = next(line.split("SLURM run ID: ")[1].split()[0] for line in proc.stderr.splitlines() if "SLURM run ID: " in line)
+    ours = [line.split("|") for line in sacct.splitlines() if line.startswith(run_id)]
+    assert len(ours) == sum(jobs.values()), (ours, jobs)
+    assert {(account, state) for _, account, state in ours} == {(ACCOUNT, "COMPLETED")}
+
+    # nothing left to do: the second invocation submits nothing
+    again = run_snakemake(wf, "--workflow-profile", "profiles/slurm", "-n")
+    assert_ok(again, "the dry rerun")
+    assert "Nothing to be done" in again.stdout + again.stderr
+
+
+def test_without_accounting_the_squeue_status_command_finishes(tmp_path, local_run):
+    wf = WorkflowCopy(tmp_path / "wf")
+    tiny_pipeline(wf)
+    setup_cluster("none")
+    try:
+        config = subprocess.run(["scontrol", "show", "config"], capture_output=True, text=True, check=True).stdout
+        assert "accounting_storage/none" in config
+        proc = run_snakemake(wf, "--workflow-profile", "profiles/slurm", "--slurm-status-command", "squeue",
+                             "stage_analysis")
+    finally:
+        setup_cluster("slurmdbd")
+    assert_ok(proc, "the run under profiles/slurm without accounting (squeue)")
+    made = output_files(wf.root / "results")
+    assert "glides/all.csv" in made and len(made) > 20
+    differing = [f for f in made if comparable_bytes(wf.root / "results" / f) != comparable_bytes(local_run.root / "results" / f)]
+    assert differing == []
+    assert slurm_jobs(wf).get("group_subject") == 3  # the synthetic subjects (P01's trial list is not needed)
