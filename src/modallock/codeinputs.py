@@ -33,7 +33,10 @@ def _with_parents(module: str) -> list[str]:
     return [".".join(parts[: k + 1]) for k in range(len(parts))]
 
 
-def _imported_modules(path: Path, module: str | None) -> set[str]:
+# cached: the scripts share most of their modules, and every Slurm job parses the workflow
+# again (the 21 scripts read 213 files uncached, 63 distinct ones)
+@lru_cache(maxsize=None)
+def _imported_modules(path: Path, module: str | None) -> frozenset[str]:
     """Package modules named by the import statements of one file (lazy imports included)."""
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     is_package = path.name == "__init__.py"
@@ -58,7 +61,7 @@ def _imported_modules(path: Path, module: str | None) -> set[str]:
         else:
             continue
         found.update(n for n in names if n == PACKAGE or n.startswith(PACKAGE + "."))
-    return found
+    return frozenset(found)
 
 
 @lru_cache(maxsize=None)
