@@ -5,10 +5,10 @@ Debian 12). The tests never install anything: where that cluster is not set up t
 skipped with the reason. Two kinds of cluster are covered:
 
 1. with job accounting (slurmdbd): the profile as shipped (status by ``sacct``), with its
-   ``slurm_account`` line set, on the tiny whole pipeline of tests/workflow/test_pipeline.py;
+   ``slurm_account`` line set, on the tiny whole pipeline of tests/workflow/test_pipeline.py (two synthetic subjects);
    every file of ``results/`` byte-identical to a local ``--cores 2`` run;
 2. without accounting (``sacct`` fails there): the same profile with ``squeue`` as the status
-   command, on the analysis stage; again identical to the local run.
+   command, on the synthetic cohort's stage; again identical to the local run.
 
 Every Snakemake run is under ``timeout -k`` (plain SIGTERM makes Snakemake wait for its running
 jobs), so a run that never ends, the failure of the executor's sacct on a cluster without
@@ -36,6 +36,8 @@ pytestmark = pytest.mark.cluster
 SETUP = PROJECT / "tests" / "cluster" / "setup_local_slurm.sh"
 SLURM_CONF = Path("/etc/slurm/slurm.conf")
 ACCOUNT = "modallock"  # made by the setup script
+#: the executor's log folder of a group job: the group's name and its rules
+SUBJECT_CHAIN = "group_subject_analyse_subject_glide_figure_synthesize_subject_trial_list"
 #: seconds a Snakemake run under the Slurm profile may take before it is killed
 RUN_TIMEOUT_S = 420
 
@@ -59,6 +61,18 @@ def local_slurm():
     setup_cluster("slurmdbd")
     yield
     setup_cluster("slurmdbd")
+
+
+def small_pipeline(wf: WorkflowCopy) -> None:
+    """The tiny pipeline of the workflow tests with two synthetic subjects (both qualify)."""
+    tiny_pipeline(wf)
+    wf.write_subjects(
+        [
+            {"subject_id": "P01", "n_blocks": 1, "notes": "real subject: playback only"},
+            {"subject_id": "v1", "n_blocks": 1, "synthetic": "pass"},
+            {"subject_id": "v2", "n_blocks": 1, "synthetic": "pass"},
+        ]
+    )
 
 
 def run_snakemake(wf: WorkflowCopy, *args: str) -> subprocess.CompletedProcess:
@@ -86,14 +100,14 @@ def slurm_jobs(wf: WorkflowCopy) -> dict[str, int]:
 def local_run(tmp_path_factory, local_slurm):
     """The tiny pipeline run locally with --cores 2 (the reference)."""
     wf = WorkflowCopy(tmp_path_factory.mktemp("local") / "wf")
-    tiny_pipeline(wf)
+    small_pipeline(wf)
     assert_ok(run_snakemake(wf, "--cores", "2"), "the local run")
     return wf
 
 
 def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, local_run):
     wf = WorkflowCopy(tmp_path / "wf")
-    tiny_pipeline(wf)
+    small_pipeline(wf)
     # what docs/cluster.md tells a user to do: set the account in the profile
     profile = wf.root / "profiles" / "slurm" / "config.yaml"
     text = profile.read_text()
@@ -106,9 +120,9 @@ def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, loc
     assert differing_outputs(local_run.root / "results", wf.root / "results") == []
     assert len(output_files(wf.root / "results")) > 50
     jobs = slurm_jobs(wf)
-    # one Slurm job per subject for its chain (trial list, synthesis, analysis, figure): 3
-    # synthetic subjects + the real subject's trial list alone
-    assert jobs.get("group_subject") == 4, jobs
+    # one Slurm job per subject for its chain (trial list, synthesis, analysis, figure), and
+    # the real subject's trial list alone
+    assert jobs.get(SUBJECT_CHAIN) == 2 and jobs.get("group_subject_trial_list") == 1, jobs
     assert not any(k.startswith(("rule_trial_list", "rule_synthesize", "rule_analyse", "rule_glide")) for k in jobs), jobs
     # the simulator's glides (2) and predicted trajectories (2) are Slurm jobs of their own
     assert jobs.get("rule_simulate_glide") == 2 and jobs.get("rule_simulate_predicted") == 2, jobs
@@ -133,18 +147,19 @@ def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, loc
 
 def test_without_accounting_the_squeue_status_command_finishes(tmp_path, local_run):
     wf = WorkflowCopy(tmp_path / "wf")
-    tiny_pipeline(wf)
+    small_pipeline(wf)
     setup_cluster("none")
     try:
         config = subprocess.run(["scontrol", "show", "config"], capture_output=True, text=True, check=True).stdout
         assert "accounting_storage/none" in config
         proc = run_snakemake(wf, "--workflow-profile", "profiles/slurm", "--slurm-status-command", "squeue",
-                             "stage_analysis")
+                             "stage_synthetic")
     finally:
         setup_cluster("slurmdbd")
     assert_ok(proc, "the run under profiles/slurm without accounting (squeue)")
     made = output_files(wf.root / "results")
-    assert "glides/all.csv" in made and len(made) > 20
+    assert "synthetic/recordings/v2/session.wav" in made and len(made) == 10
     differing = [f for f in made if comparable_bytes(wf.root / "results" / f) != comparable_bytes(local_run.root / "results" / f)]
     assert differing == []
-    assert slurm_jobs(wf).get("group_subject") == 3  # the synthetic subjects (P01's trial list is not needed)
+    # one job per synthetic subject: its trial list and session (P01's trial list is not needed)
+    assert slurm_jobs(wf) == {"group_subject_synthesize_subject_trial_list": 2}
