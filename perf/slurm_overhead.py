@@ -10,8 +10,11 @@ profiles, src; each runs its own ``src``) are made and run back to back:
 
 each under ``timeout -k``. Prints one ``name=value`` line per figure: exit codes, whether all
 of ``results/`` is byte-identical between the two (``provenance.json`` without its
-``created_utc``), wall times, their ratio, the number of Slurm jobs and the load average
-before each run; then the medians over the repeats. The order alternates between repeats so
+``created_utc``), wall times, their ratio, the CPU seconds of each run (local: Snakemake and
+its jobs; Slurm: Snakemake + the jobs' TotalCPU from sacct), the number of Slurm jobs and the
+load average before each run; then the medians over the repeats. On a machine shared with
+other work the wall ratio depends on how its CPUs are shared; the CPU ratio says what the Slurm
+run costs on top, whatever the load. The order alternates between repeats so
 that a drift of the machine's load does not always favour the same run. Must hold: exit 0 for
 both, identical outputs, ratio within 2.
 
@@ -22,6 +25,8 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -54,17 +59,50 @@ def copy_workflow(root: Path) -> Path:
     return root
 
 
-def run(copy: Path, args: list[str], timeout_s: int) -> tuple[int, float]:
-    """Run snakemake ARGS in ``copy`` under ``timeout -k``; return (exit code, wall seconds)."""
+def run(copy: Path, args: list[str], timeout_s: int) -> tuple[int, float, float]:
+    """Run snakemake ARGS in ``copy`` under ``timeout -k``.
+
+    Returns
+    -------
+    exit code, wall seconds, CPU seconds (user + system) of Snakemake and every process it
+    waited for (its local jobs; not the Slurm jobs, which are slurmd's)
+    """
     # timeout -k: plain SIGTERM makes Snakemake wait for its running jobs
     cmd = ["timeout", "-k", "30", str(timeout_s), sys.executable, "-m", "snakemake", *args]
     env = {**os.environ, "PYTHONPATH": str(copy / "src")}
     log = (copy / "snakemake.out").open("w")
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     proc = subprocess.run(cmd, cwd=copy, env=env, stdout=log, stderr=subprocess.STDOUT)
     wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     log.close()
-    return proc.returncode, wall
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return proc.returncode, wall, cpu
+
+
+def slurm_cpu_seconds(copy: Path) -> float:
+    """CPU seconds of the Slurm jobs of the run in ``copy`` (sacct TotalCPU; NaN without accounting)."""
+    match = re.search(r"SLURM run ID: (\S+)", (copy / "snakemake.out").read_text())
+    if not match or shutil.which("sacct") is None:
+        return float("nan")
+    # without -X: an allocation's line then sums its steps (with -X its TotalCPU is 0)
+    proc = subprocess.run(["sacct", "-n", "-P", "--name", match.group(1), "--format=JobID,TotalCPU"],
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        return float("nan")
+    total = 0.0
+    for line in proc.stdout.split():
+        job_id, value = line.split("|")
+        if "." in job_id:
+            continue  # a step, counted in its allocation's line
+        # [DD-][HH:]MM:SS[.mmm]
+        days, _, clock = value.rpartition("-")
+        seconds = 0.0
+        for part in clock.split(":"):
+            seconds = seconds * 60 + float(part)
+        total += seconds + 86400 * int(days or 0)
+    return total
 
 
 def slurm_ready() -> str | None:
@@ -95,6 +133,7 @@ def main() -> int:
     print(f"cpus={os.cpu_count()}")
     runs = {"local": ["--cores", "2"], "slurm": ["--workflow-profile", "profiles/slurm"]}
     walls: dict[str, list[float]] = {"local": [], "slurm": []}
+    cpus: dict[str, list[float]] = {"local": [], "slurm": []}
     ok = True
     for repeat in range(args.repeats):
         order = ["local", "slurm"] if repeat % 2 == 0 else ["slurm", "local"]
@@ -102,10 +141,14 @@ def main() -> int:
         for kind in order:
             copies[kind] = copy_workflow(root / f"{repeat}" / kind)
             print(f"repeat{repeat}_{kind}_load1_before={os.getloadavg()[0]:.2f}")
-            rc, wall = run(copies[kind], runs[kind], args.timeout)
+            rc, wall, cpu = run(copies[kind], runs[kind], args.timeout)
+            if kind == "slurm":
+                cpu += slurm_cpu_seconds(copies[kind])
             walls[kind].append(wall)
+            cpus[kind].append(cpu)
             print(f"repeat{repeat}_{kind}_exit={rc}")
             print(f"repeat{repeat}_{kind}_wall_s={wall:.1f}")
+            print(f"repeat{repeat}_{kind}_cpu_s={cpu:.1f}")
             ok &= rc == 0
         diffs = differing_outputs(copies["local"] / "results", copies["slurm"] / "results")
         n_files = len(output_files(copies["local"] / "results"))
@@ -123,6 +166,9 @@ def main() -> int:
     print(f"local_wall_median_s={statistics.median(walls['local']):.1f}")
     print(f"slurm_wall_median_s={statistics.median(walls['slurm']):.1f}")
     print(f"ratio_of_medians={ratio:.2f}")
+    print(f"local_cpu_median_s={statistics.median(cpus['local']):.1f}")
+    print(f"slurm_cpu_median_s={statistics.median(cpus['slurm']):.1f}")
+    print(f"cpu_ratio_of_medians={statistics.median(cpus['slurm']) / statistics.median(cpus['local']):.2f}")
     print(f"within_{MAX_RATIO:g}x={ratio <= MAX_RATIO}")
     print(f"load1_after={os.getloadavg()[0]:.2f}")
     if not args.keep:
