@@ -163,3 +163,16 @@ def test_without_accounting_the_squeue_status_command_finishes(tmp_path, local_r
     assert differing == []
     # one job per synthetic subject: its trial list and session (P01's trial list is not needed)
     assert slurm_jobs(wf) == {"group_subject_synthesize_subject_trial_list": 2}
+
+
+def test_a_wrong_account_stops_the_run_before_any_job_with_the_valid_accounts(tmp_path, local_slurm):
+    wf = WorkflowCopy(tmp_path / "wf")
+    small_pipeline(wf)
+    profile = wf.root / "profiles" / "slurm" / "config.yaml"
+    profile.write_text(profile.read_text().replace('# slurm_account: "my_project"', 'slurm_account: "no_such_account"'))
+    # a subject's chain is a group job, whose submission error the plugin loses (the run would hang)
+    proc = run_snakemake(wf, "--workflow-profile", "profiles/slurm", "stage_synthetic")
+    assert proc.returncode == 1, proc.stderr[-3000:]
+    assert "slurm_account 'no_such_account' (asked for by synthesize_subject, trial_list)" in proc.stderr
+    assert f"Your accounts: {ACCOUNT}" in proc.stderr and "profiles/slurm/config.yaml" in proc.stderr
+    assert slurm_jobs(wf) == {} and output_files(wf.root / "results") == []

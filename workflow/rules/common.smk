@@ -52,3 +52,19 @@ def subject_seed_of(subject):
 
     given = SUBJECTS.loc[subject, "seed"]
     return subject_seed(subject, config["seed"]) if pd.isna(given) else int(given)
+
+
+onstart:
+    # Under the Slurm profile: a slurm_account that is not the user's stops the run here, with
+    # the valid accounts, instead of at submission (where a subject's group job hangs for ever).
+    if workflow.is_main_process and getattr(workflow.executor_plugin, "name", None) == "slurm":
+        from snakemake.exceptions import WorkflowError
+        from modallock.cluster import account_error, invalid_accounts, user_slurm_accounts
+
+        # the accounts the jobs of this run will be submitted with (resources evaluated per job)
+        _requested = {job.rule.name: str(job.resources.get("slurm_account"))
+                      for job in workflow.dag.needrun_jobs()
+                      if not job.is_local and job.resources.get("slurm_account")}
+        _valid = user_slurm_accounts() if _requested else None
+        if _valid is not None and invalid_accounts(_requested, _valid):
+            raise WorkflowError(account_error(invalid_accounts(_requested, _valid), _valid))
