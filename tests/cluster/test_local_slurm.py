@@ -8,7 +8,8 @@ skipped with the reason. Two kinds of cluster are covered:
    ``slurm_account`` line set, on the tiny whole pipeline of tests/workflow/test_pipeline.py (two synthetic subjects);
    every file of ``results/`` byte-identical to a local ``--cores 2`` run;
 2. without accounting (``sacct`` fails there): the same profile with ``squeue`` as the status
-   command, on the synthetic cohort's stage; again identical to the local run.
+   command, on the synthetic cohort's stage; again identical to the local run;
+3. a wrong ``slurm_account``: the run stops at its start, naming the valid accounts.
 
 Every Snakemake run is under ``timeout -k`` (plain SIGTERM makes Snakemake wait for its running
 jobs), so a run that never ends, the failure of the executor's sacct on a cluster without
