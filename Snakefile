@@ -25,6 +25,20 @@ include: "workflow/rules/stats.smk"
 include: "workflow/rules/simulation.smk"
 include: "workflow/rules/report.smk"
 
+# On a cluster these run in the main Snakemake process, not as Slurm jobs: each takes about a
+# second (aggregates, tables, provenance, jumps, predicted DR, stimuli figures, session
+# playback), less than a Slurm job needs to start (docs/cluster.md).
+localrules:
+    analysis_aggregate,
+    stats_table1,
+    stats_ttests,
+    paper_comparison,
+    provenance,
+    simulation_jumps,
+    simulation_predicted_dr,
+    stimuli_figures,
+    session_playback,
+
 
 rule all:
     default_target: True

@@ -89,6 +89,7 @@ rule analyse_subject:
         recordings={k: v for k, v in config["recordings"].items() if k not in ("align", "sync_channel", "alignment")},
         stimuli=config["stimuli"],
         analysis=ANALYSIS_CONFIG,
+    benchmark: "benchmarks/analyse_subject/{subject}.tsv"
     log:
         "logs/analysis/analyse_{subject}.log",
     script:

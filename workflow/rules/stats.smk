@@ -78,6 +78,8 @@ rule montecarlo_dr:
         code=script_code("montecarlo_dr.py"),
     output:
         "results/montecarlo/dr_jump.csv",
+    benchmark:
+        "benchmarks/montecarlo_dr/all.tsv"
     log:
         "logs/stats/montecarlo_dr.log",
     conda:

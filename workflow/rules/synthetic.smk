@@ -19,6 +19,8 @@ rule synthesize_subject:
         truth=f"{SYNTHETIC_DIR}/{{subject}}/truth.csv",
         truth_trials=f"{SYNTHETIC_DIR}/{{subject}}/truth_trials.csv",
         subject=f"{SYNTHETIC_DIR}/{{subject}}/subject.json",
+    benchmark:
+        "benchmarks/synthesize_subject/{subject}.tsv"
     log:
         "logs/synthetic/{subject}.log",
     wildcard_constraints:
