@@ -385,6 +385,13 @@ montecarlo:
 # they were chosen to meet every total and behaviour the paper states, and are not the
 # paper's numbers.
 simulator:
+  # The glottal source of this section (docs/simulator-physics.md): "paper" is Eq. (Vout)
+  # as the paper writes it (a stiff flow source that ignores p_c), with the reconstruction's
+  # values below; "interactive" is the energy-consistent level-1 source of
+  # simulator/interactive.py, with the overrides of variants.interactive. The workflow runs
+  # every variant of `sources` (glides, jumps.csv, physics.csv side by side).
+  source: paper
+  sources: [paper, interactive]
   # "Numerical realization": time step 20 µs (s), N = 100 piecewise-linear elements.
   dt_s: 2.0e-5
   n_elements: 100
@@ -449,6 +456,9 @@ simulator:
     # μ = 1.8e-5 Pa·s, L = 5 mm, H1 = 0.43 mm; rounded down to 4.2e-10 (peak glottal flows
     # of 340–600 cm³/s along the 2 s [ø:] glides, up to ~1250 cm³/s in the slow ones).
     loss_coefficient_pa_m2_s: 4.2e-10
+    # Used by the interactive source only (see variants.interactive).
+    viscosity_pa_s: 1.85e-5
+    kinetic_coefficient: 1.37
   tract:
     # "Vocal tract": normalised lip resistance θ, the tract's only loss. RECONSTRUCTION:
     # 0.09 gives the [ø:] stand-in an F1 bandwidth of 59 Hz, within the closed-glottis F1
@@ -567,6 +577,64 @@ simulator:
     dynamic_range_db: 60.0
   # Peak of the normalised lip-pressure WAV, full scale = 1 (project choice).
   wav_peak: 0.9
+  # Physics diagnostics of every simulated glide (simulator/physics.py, physics.csv).
+  physics:
+    # Power and counter-pressure RMS over consecutive windows of this length (s; 50 ms).
+    window_s: 0.05
+    # Openings below this (mm) count as closed for the particle velocity U/(h ΔW1).
+    closed_below_mm: 1.0e-6
+    # Chaos check: the glide again from the initial state times (1 + perturbation).
+    perturbation: 1.0e-9
+    # The limits a physically valid glide meets (project limits of the physics review):
+    # power ratio p_c·U / p_sub·U (largest 50 ms window) ≤ 1.05; 50 ms RMS of p_c ≤ p_sub;
+    # exit velocity ≤ 1.1 × sqrt(2 p_sub/ρ); fold overlap ≤ 0.1 mm; damping ratio ≤ 0.2;
+    # f0 moved by ≤ 1 Hz by the perturbation; jump figures moved by ≤ 5 Hz at dt/2.
+    limits:
+      power_ratio_max: 1.05
+      pc_rms_over_psub_max: 1.0
+      velocity_over_bernoulli_max: 1.1
+      fold_overlap_max_mm: 0.1
+      damping_ratio_max: 0.2
+      chaos_f0_diff_hz: 1.0
+      step_jump_diff_hz: 5.0
+  # Damping law of the interactive source (simulator/interactive.py): "damping_ratio"
+  # sets β every update_s from P so that the folds' larger modal damping ratio is
+  # damping_ratio (the paper's 100 ms update, from P only, never from the amplitude);
+  # "constant" keeps β = beta_kg_s. Unused by the paper's variant (damping_controller).
+  damping: {mode: damping_ratio, damping_ratio: 0.02, update_s: 0.1, beta_kg_s: 0.005}
+  variants:
+    # The energy-consistent interactive source. Every value that differs from the paper
+    # variant is here, with its source; the folds' masses and springs, the tract's
+    # lengths, θ and the time stepping are the paper variant's.
+    interactive:
+      flow:
+        # Subglottal pressure (Pa): 610 Pa as the paper variant, for a like-for-like
+        # comparison; within 0.5–1 kPa of conversational speech (Titze 1994, Principles
+        # of Voice Production, ch. 3).
+        subglottal_pressure_pa: 610.0
+        # Dynamic viscosity of air at body temperature (Pa·s; 1.85e-5 at 37 °C).
+        viscosity_pa_s: 1.85e-5
+        # Kinetic-loss coefficient of the transglottal pressure at the narrowest gap:
+        # 1 + the entrance loss 0.37 of Ishizaka & Flanagan (1972, BSTJ 51:1233), no exit
+        # pressure recovery (Titze 2008, JASA 123:2733, takes k_t ≈ 1–1.37).
+        kinetic_coefficient: 1.37
+      folds:
+        # RECONSTRUCTION, chosen so that the model self-oscillates at all (a scan of
+        # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}, see
+        # docs/simulator-physics.md): a glottis of 1 mm at the trachea end (6 and 12 mm:
+        # no oscillation at ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
+        # coefficient 1e6 N/m^1.5 keeps the fold overlap below 0.1 mm (1e3: 0.65 mm).
+        h0_mm: 1.0
+        hertz_n_m1_5: 1.0e+6
+      tract:
+        # Measured areas at their own scale: Maeda's [oe] with area_scale 1 (A(0) = 2.3 cm²),
+        # its length scaled for F1 = 647 Hz as in the paper variant; Story's [i], [ɑ] as shipped.
+        vowels:
+          oe: {file: maeda_oe.csv, length_scale: 0.80726, area_scale: 1.0, standin_for: "[ø:] of the paper (F1 = 647 Hz)"}
+      # RECONSTRUCTION: damping ratio 0.02, constant along the glide (β set every 100 ms
+      # from P). ζ = 0.05 oscillates only below f̃0 ≈ 350 Hz and ζ = 0.1 (Ishizaka &
+      # Flanagan's open-phase value) nowhere; 0.02 is within the limit 0.2.
+      damping: {mode: damping_ratio, damping_ratio: 0.02, update_s: 0.1, beta_kg_s: 0.005}
 # <<< simulator config
 
 report:

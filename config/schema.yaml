@@ -374,8 +374,45 @@ properties:
     additionalProperties: false
     required: [dt_s, n_elements, sound_speed_m_s, air_density_kg_m3, settle_s, settle_ramp_s, folds, flow, tract,
                damping_controller, stability, initial, calibration, tracking, jumps, glides,
-               predicted_vowels, spectrogram, wav_peak]
+               predicted_vowels, spectrogram, wav_peak, physics]
     properties:
+      source: {enum: [paper, interactive]}
+      sources: {type: array, minItems: 1, uniqueItems: true, items: {enum: [paper, interactive]}}
+      variants:
+        type: object
+        additionalProperties: false
+        properties:
+          interactive: {type: object}
+      physics:
+        type: object
+        additionalProperties: false
+        required: [window_s, closed_below_mm, perturbation, limits]
+        properties:
+          window_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+          closed_below_mm: {type: number, minimum: 0, maximum: 1}
+          perturbation: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          limits:
+            type: object
+            additionalProperties: false
+            required: [power_ratio_max, pc_rms_over_psub_max, velocity_over_bernoulli_max, fold_overlap_max_mm,
+                       damping_ratio_max, chaos_f0_diff_hz, step_jump_diff_hz]
+            properties:
+              power_ratio_max: {type: number, exclusiveMinimum: 0}
+              pc_rms_over_psub_max: {type: number, exclusiveMinimum: 0}
+              velocity_over_bernoulli_max: {type: number, exclusiveMinimum: 0}
+              fold_overlap_max_mm: {type: number, minimum: 0}
+              damping_ratio_max: {type: number, exclusiveMinimum: 0}
+              chaos_f0_diff_hz: {type: number, minimum: 0}
+              step_jump_diff_hz: {type: number, minimum: 0}
+      damping:
+        type: object
+        additionalProperties: false
+        required: [mode, damping_ratio, update_s, beta_kg_s]
+        properties:
+          mode: {enum: [damping_ratio, constant]}
+          damping_ratio: {type: number, exclusiveMinimum: 0, maximum: 2}
+          update_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+          beta_kg_s: {type: number, exclusiveMinimum: 0}
       dt_s: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
       n_elements: {type: integer, minimum: 4, maximum: 2000}
       sound_speed_m_s: {type: number, minimum: 200, maximum: 500}
@@ -410,6 +447,8 @@ properties:
           subglottal_pressure_pa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
           inertia_coefficient_kg_m4: {type: number, exclusiveMinimum: 0}
           loss_coefficient_pa_m2_s: {type: number, exclusiveMinimum: 0}
+          viscosity_pa_s: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          kinetic_coefficient: {type: number, minimum: 0, maximum: 5}
       tract:
         type: object
         additionalProperties: false

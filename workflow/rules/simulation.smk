@@ -1,20 +1,36 @@
-# Simulation stage (issue 5): the paper's vowel production model. Calibrate f̃0(P) with
-# p_c = 0, simulate the paper's glides (one job each) and the experiment's glides per
-# vowel (one job per vowel), then jumps.csv and predicted_dr.csv.
+# Simulation stage: the paper's vowel production model. Calibrate f̃0(P) with p_c = 0,
+# simulate the paper's glides (one job per glide and variant) and the experiment's glides
+# (one job per vowel and variant), each with its physics diagnostics, then jumps.csv,
+# physics.csv and predicted_dr.csv. The paper's variant writes under results/simulation/,
+# every other variant (simulator.sources) under results/simulation/<source>/.
 
 SIM = config["simulator"]
 SIM_GLIDES = list(SIM["glides"])
 SIM_DIR = "results/simulation"
+SIM_SOURCES = list(SIM.get("sources", ["paper"]))
+# The results folder of each variant ("simulation" or "simulation/<source>").
+SIM_VDIRS = {s: ("simulation" if s == "paper" else f"simulation/{s}") for s in SIM_SOURCES}
+SIM_SOURCE_OF = {v: s for s, v in SIM_VDIRS.items()}
+# The variant whose predictions make predicted_dr.csv (the interactive one when it runs).
+PREDICTING = "interactive" if "interactive" in SIM_SOURCES else SIM_SOURCES[0]
+
+wildcard_constraints:
+    vdir="|".join(SIM_VDIRS.values()),
+
+
+def sim_glide_files(ext):
+    return [f"results/{v}/glides/{g}{ext}" for v in SIM_VDIRS.values() for g in SIM_GLIDES]
+
 
 ALL_TARGETS.extend(
-    [f"{SIM_DIR}/jumps.csv", f"{SIM_DIR}/predicted_dr.csv"]
-    + expand(f"{SIM_DIR}/glides/{{glide}}.{{ext}}", glide=SIM_GLIDES, ext=["wav", "csv", "png"])
+    [f"{SIM_DIR}/jumps.csv", f"{SIM_DIR}/physics.csv", f"{SIM_DIR}/predicted_dr.csv"]
+    + [f for ext in (".wav", ".csv", ".png") for f in sim_glide_files(ext)]
 )
 
 
 rule simulation_calibrate:
     input:
-        code=script_code("simulate_calibration.py"),
+        code=script_code("simulation_calibrate.py"),
     output:
         table=f"{SIM_DIR}/calibration.csv",
     params:
@@ -22,25 +38,28 @@ rule simulation_calibrate:
     log:
         "logs/simulation/calibrate.log",
     script:
-        "../scripts/simulate_calibration.py"
+        "../scripts/simulation_calibrate.py"
 
 
+# Every variant is driven with the same P(t), from the paper variant's calibration.
 rule simulate_glide:
     input:
         calibration=rules.simulation_calibrate.output.table,
         code=script_code("simulate_glide.py"),
     output:
-        wav=f"{SIM_DIR}/glides/{{glide}}.wav",
-        trajectory=f"{SIM_DIR}/glides/{{glide}}.csv",
-        signals=f"{SIM_DIR}/glides/{{glide}}_signals.npz",
-        png=report(f"{SIM_DIR}/glides/{{glide}}.png", category="5. Simulation", subcategory="glides",
-                   labels={"glide": "{glide}"}, caption="../report/simulated_glide.rst"),
+        wav="results/{vdir}/glides/{glide}.wav",
+        trajectory="results/{vdir}/glides/{glide}.csv",
+        signals="results/{vdir}/glides/{glide}_signals.npz",
+        physics="results/{vdir}/glides/{glide}_physics.csv",
+        png=report("results/{vdir}/glides/{glide}.png", category="5. Simulation", subcategory="glides",
+                   labels={"glide": "{glide}", "variant": "{vdir}"}, caption="../report/simulated_glide.rst"),
     wildcard_constraints:
         glide="|".join(SIM_GLIDES),
     params:
         sim=SIM,
+        source=lambda w: SIM_SOURCE_OF[w.vdir],
     log:
-        "logs/simulation/glide_{glide}.log",
+        "logs/{vdir}/glide_{glide}.log",
     script:
         "../scripts/simulate_glide.py"
 
@@ -50,23 +69,25 @@ rule simulate_predicted:
         calibration=rules.simulation_calibrate.output.table,
         code=script_code("simulate_predicted.py"),
     output:
-        trajectory=f"{SIM_DIR}/predicted/{{vowel}}.csv",
-        figures=directory(f"{SIM_DIR}/predicted/{{vowel}}_figures"),
+        trajectory="results/{vdir}/predicted/{vowel}.csv",
+        physics="results/{vdir}/predicted/{vowel}_physics.csv",
+        figures=directory("results/{vdir}/predicted/{vowel}_figures"),
     wildcard_constraints:
         vowel="|".join(SIM["predicted_vowels"]),
     params:
         sim=SIM,
         stimuli=config["stimuli"],
+        source=lambda w: SIM_SOURCE_OF[w.vdir],
     log:
-        "logs/simulation/predicted_{vowel}.log",
+        "logs/{vdir}/predicted_{vowel}.log",
     script:
         "../scripts/simulate_predicted.py"
 
 
 rule simulation_jumps:
     input:
-        trajectories=expand(f"{SIM_DIR}/glides/{{glide}}.csv", glide=SIM_GLIDES),
-        code=script_code("simulate_jumps.py"),
+        trajectories=sim_glide_files(".csv"),
+        code=script_code("simulation_jumps.py"),
     output:
         table=report(f"{SIM_DIR}/jumps.csv", category="5. Simulation", caption="../report/jumps.rst"),
     params:
@@ -74,13 +95,27 @@ rule simulation_jumps:
     log:
         "logs/simulation/jumps.log",
     script:
-        "../scripts/simulate_jumps.py"
+        "../scripts/simulation_jumps.py"
+
+
+rule simulation_physics:
+    input:
+        rows=sim_glide_files("_physics.csv")
+        + [f"results/{v}/predicted/{w}_physics.csv" for v in SIM_VDIRS.values() for w in SIM["predicted_vowels"]],
+        code=script_code("simulation_physics.py"),
+    output:
+        table=report(f"{SIM_DIR}/physics.csv", category="5. Simulation", caption="../report/physics.rst"),
+    log:
+        "logs/simulation/physics.log",
+    script:
+        "../scripts/simulation_physics.py"
 
 
 rule simulation_predicted_dr:
     input:
-        trajectories=expand(f"{SIM_DIR}/predicted/{{vowel}}.csv", vowel=SIM["predicted_vowels"]),
-        code=script_code("simulate_predicted_dr.py"),
+        trajectories=expand("results/{vdir}/predicted/{vowel}.csv", vdir=SIM_VDIRS[PREDICTING],
+                            vowel=SIM["predicted_vowels"]),
+        code=script_code("simulation_predicted_dr.py"),
     output:
         table=f"{SIM_DIR}/predicted_dr.csv",
     params:
@@ -89,4 +124,4 @@ rule simulation_predicted_dr:
     log:
         "logs/simulation/predicted_dr.log",
     script:
-        "../scripts/simulate_predicted_dr.py"
+        "../scripts/simulation_predicted_dr.py"

@@ -15,13 +15,44 @@ from pathlib import Path
 
 import numpy as np
 
-from . import loop
+from . import interactive, loop
 from .controls import DampingController
 from .folds import FoldParameters
 from .tract import (AreaFunction, TractFEM, assemble, crank_nicolson, modal_crank_nicolson, read_area_function,
                     resonances)
 
 AREA_DIR = Path(str(resources.files("modallock"))) / "data" / "area_functions"
+
+#: The glottal sources (``simulator.source``): the paper's Eq. (Vout), a stiff flow source,
+#: and the energy-consistent interactive source of :mod:`.interactive`.
+SOURCES = ("paper", "interactive")
+
+
+def deep_merge(base: dict, overrides: dict) -> dict:
+    """``base`` with ``overrides`` merged in recursively (new dicts; the inputs are unchanged)."""
+    out = dict(base)
+    for key, value in overrides.items():
+        out[key] = deep_merge(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
+
+
+def variant_config(sim_cfg: dict, source: str) -> dict:
+    """The ``simulator`` section for the variant ``source``.
+
+    ``simulator.variants.<source>`` (when present) is merged onto the section, and
+    ``source`` is set; the ``paper`` variant is the section as written.
+
+    Raises
+    ------
+    KeyError
+        If ``source`` is not one of :data:`SOURCES`.
+    """
+    if source not in SOURCES:
+        raise KeyError(f"simulator source {source!r} unknown (have: {', '.join(SOURCES)}); see simulator.sources")
+    overrides = (sim_cfg.get("variants") or {}).get(source, {})
+    out = deep_merge({k: v for k, v in sim_cfg.items() if k != "variants"}, overrides)
+    out["source"] = source
+    return out
 
 
 class SimulationUnstable(RuntimeError):
@@ -119,7 +150,12 @@ class VowelModel:
     def __init__(self, sim_cfg: dict, vowel: str, dt: float | None = None, theta: float | None = None,
                  area: AreaFunction | None = None):
         self.cfg = sim_cfg
+        self.source = sim_cfg.get("source", "paper")
+        if self.source not in SOURCES:
+            raise KeyError(f"simulator.source must be one of {', '.join(SOURCES)}, got {self.source!r}")
         self.vowel = vowel
+        #: Factor on the initial state (the chaos check runs the glide again with 1 + 1e-9).
+        self.initial_scale = 1.0
         self.dt = float(dt if dt is not None else sim_cfg["dt_s"])
         self.rho = float(sim_cfg["air_density_kg_m3"])
         self.c = float(sim_cfg["sound_speed_m_s"])
@@ -138,6 +174,13 @@ class VowelModel:
         self.cn = crank_nicolson(self.fem, self.theta, self.dt, self.inlet_gain)
         self.modal = modal_crank_nicolson(self.cn, self.fem.n_nodes)  # the same map, diagonalised
         self.controller = DampingController.from_config(sim_cfg["damping_controller"])
+        if self.source == "interactive":
+            from .physics import modal_damping
+
+            self.viscosity = float(fl["viscosity_pa_s"])
+            self.kinetic_coefficient = float(fl["kinetic_coefficient"])
+            self.damping = interactive.damping_array(sim_cfg["damping"], self.dt,
+                                                     float(modal_damping(self.folds.mass, self.folds.stiffness)[1].max()))
         self.mass_inverse = np.linalg.inv(self.folds.mass)  # once here: no LAPACK call per run
         st = sim_cfg["stability"]
         self.opening_limit = st["opening_limit_mm"] * 1e-3
@@ -155,7 +198,7 @@ class VowelModel:
     def initial_state(self) -> np.ndarray:
         """Folds at rest, the superior ends displaced outwards by ``initial.displacement_mm``."""
         d = self.cfg["initial"]["displacement_mm"] * 1e-3
-        return np.array([-d / 2, 0.0, d / 2, 0.0, 0.0, 0.0, 0.0, 0.0])
+        return self.initial_scale * np.array([-d / 2, 0.0, d / 2, 0.0, 0.0, 0.0, 0.0, 0.0])
 
     def simulate(self, p_steps: np.ndarray, feedback: bool = True, controller: DampingController | None = None,
                  state: dict | None = None) -> SimulationResult:
@@ -181,6 +224,8 @@ class VowelModel:
         p_steps = np.ascontiguousarray(p_steps, dtype=float)
         if p_steps.ndim != 1 or len(p_steps) < 2 or np.any(~(p_steps > 0)):
             raise ValueError("p_steps must be a 1-D array of at least 2 positive values")
+        if self.source == "interactive":
+            return self._simulate_interactive(p_steps, feedback, state)
         ctrl = (controller or self.controller).as_array(self.dt)
         fp = self.folds
         if state:
@@ -200,6 +245,55 @@ class VowelModel:
             0.5 * self.rho * fp.width_m * fp.length_m * fp.h1_m**2, fp.moment_area_m2, fp.k_hertz,
             self.modal.table, ctrl, self.opening_limit, self.pressure_limit, out,
         )
+        self._raise_unstable(status, step, out, p_steps, x)
+        psi, pi = self.modal.from_modal(y)
+        final = {"x": x, "v": v, "y": y, "psi": psi, "pi": pi, "beta_i": float(beta_i)}
+        time = self.dt * np.arange(1, n + 1)
+        return SimulationResult(
+            time_s=time, p=p_steps[1:], opening_m=out[:, 0], flow_velocity_m_s=out[:, 1],
+            glottal_flow_m3_s=out[:, 1] * fp.width_m * fp.h1_m, lip_pressure_pa=out[:, 2],
+            counter_pressure_pa=out[:, 3], beta_kg_s=out[:, 4], amplitude_m=out[:, 5], dt=self.dt,
+            final_state=final,
+        )
+
+    def initial_flow(self, state: dict | None) -> float:
+        """Volume flow (m³/s) at the start of an interactive run."""
+        fp = self.folds
+        return float(state["u"]) if state and "u" in state else (
+            float(state["v"]) * fp.width_m * fp.h1_m if state else 0.0)
+
+    def _simulate_interactive(self, p_steps: np.ndarray, feedback: bool, state: dict | None) -> SimulationResult:
+        """:meth:`simulate` with the interactive source (:mod:`.interactive`)."""
+        fp = self.folds
+        if state:
+            x = state["x"].copy()
+            y = (state["y"].copy() if "y" in state else self.modal.to_modal(state["psi"], state["pi"]))
+            pi0 = float(state["pi"][0])
+        else:
+            x, y, pi0 = self.initial_state(), np.zeros(2 * self.modal.n_modes), 0.0
+        u = self.initial_flow(state)
+        y = np.ascontiguousarray(y)
+        n = len(p_steps) - 1
+        out = np.zeros((n, len(loop.OUT_COLUMNS)))
+        h, length = fp.width_m, fp.length_m
+        status, step, u = interactive.run_loop(
+            x, u, y, pi0, p_steps, bool(feedback), self.dt, self.rho, self.mass_inverse, fp.stiffness, fp.g_m,
+            fp.h0_m, 6.0 * self.viscosity * length / h, self.rho * length / h,
+            0.5 * self.kinetic_coefficient * self.rho / h**2, 1.0 / (h * fp.h1_m), self.p_sub,
+            0.5 * self.rho * h * length * fp.h1_m**2, fp.moment_area_m2, fp.k_hertz, self.modal.table,
+            self.damping, self.opening_limit, self.pressure_limit, out,
+        )
+        self._raise_unstable(status, step, out, p_steps, x)
+        psi, pi = self.modal.from_modal(y)
+        final = {"x": x, "v": u / (h * fp.h1_m), "u": u, "y": y, "psi": psi, "pi": pi, "beta_i": 0.0}
+        return SimulationResult(
+            time_s=self.dt * np.arange(1, n + 1), p=p_steps[1:], opening_m=out[:, 0], flow_velocity_m_s=out[:, 1],
+            glottal_flow_m3_s=out[:, 1] * h * fp.h1_m, lip_pressure_pa=out[:, 2], counter_pressure_pa=out[:, 3],
+            beta_kg_s=out[:, 4], amplitude_m=np.full(n, np.nan), dt=self.dt, final_state=final,
+        )
+
+    def _raise_unstable(self, status, step, out, p_steps, x) -> None:
+        """Raise :class:`SimulationUnstable` for a failed loop ``status`` (no-op when OK)."""
         if status != loop.STATUS_OK:
             cause = {loop.STATUS_NONFINITE: "a non-finite state",
                      loop.STATUS_OPENING: f"an opening beyond {self.opening_limit * 1e3:g} mm",
@@ -213,12 +307,3 @@ class VowelModel:
                 "lower simulator.flow.subglottal_pressure_pa, raise simulator.damping_controller.beta_min_kg_s "
                 "or shorten simulator.dt_s"
             )
-        psi, pi = self.modal.from_modal(y)
-        final = {"x": x, "v": v, "y": y, "psi": psi, "pi": pi, "beta_i": float(beta_i)}
-        time = self.dt * np.arange(1, n + 1)
-        return SimulationResult(
-            time_s=time, p=p_steps[1:], opening_m=out[:, 0], flow_velocity_m_s=out[:, 1],
-            glottal_flow_m3_s=out[:, 1] * fp.width_m * fp.h1_m, lip_pressure_pa=out[:, 2],
-            counter_pressure_pa=out[:, 3], beta_kg_s=out[:, 4], amplitude_m=out[:, 5], dt=self.dt,
-            final_state=final,
-        )

@@ -1,0 +1,226 @@
+"""The energy-consistent interactive glottal source (``simulator.source: interactive``).
+
+Level-1 source–tract interaction in the form of Ishizaka & Flanagan (1972, Bell Syst.
+Tech. J. 51:1233) and Titze (2008, JASA 123:2733): the volume flow ``U`` through the
+glottis is driven by the *transglottal* pressure ``p_sub − p_c`` against the kinetic
+(Bernoulli) loss, the viscous (Hagen–Poiseuille) loss and the inertance of the air in
+the glottis::
+
+    I(ΔW) U̇ = p_sub − p_c − R(ΔW) U − K(ΔW) |U| U,
+
+over the paper's wedge (gap ``H(x)`` linear from ``ΔW2`` at x = 0 to ``ΔW1`` at x = L,
+channel width h):
+
+* ``R = 12 μ ∫ dx / (h H³) = 6 μ L (ΔW1 + ΔW2) / (h ΔW1² ΔW2²)`` (Hagen–Poiseuille);
+* ``I = ρ ∫ dx / (h H) = ρ L ln(ΔW2/ΔW1) / (h (ΔW2 − ΔW1))`` (series near ΔW1 = ΔW2);
+* ``K = k_t ρ / (2 h² ΔW_min²)``, ``k_t`` the transglottal pressure coefficient of the
+  kinetic loss at the narrowest gap (Ishizaka & Flanagan: entrance loss 0.37, no
+  pressure recovery: 1.37).
+
+The counter pressure enters the flow, so the glottis is a source with a finite, flow-
+dependent impedance instead of a stiff volume-velocity source: the tract can take from
+it only what the lungs give (minus what the glottis dissipates). The flow and the tract
+are solved together at each step: Crank–Nicolson makes ``p_c(t_{n+1})`` affine in
+``U(t_{n+1})`` (``p_c = ρ (Π_free + G (v_n + v_{n+1}))``, G the instantaneous input
+response of the modal map), so backward Euler for U is one quadratic equation, solved in
+the cancellation-free form ``U = 2c / (b + sqrt(b² + 4 K |c|))``. Inside the folds' RK4
+stages the flow is the same backward-Euler value at each stage's opening with ``p_c``
+held at ``p_c(t_n)`` (as the paper's variant holds it).
+
+The aerodynamic force pair is the paper's Eq. (aeroforces) with the paper's velocity
+``v_o = U/(h H1)`` (the Bernoulli pressure along the wedge, referred to ``p_sub``) and
+the counter-pressure moment; the folds, the tract and the time stepping are those of the
+paper's variant. β follows the damping law of ``simulator.damping`` (see
+:func:`damping_array`), never the amplitude controller.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .flow import CLOSURE_FLOOR_M, glottal_load
+from .loop import STATUS_NONFINITE, STATUS_OK, STATUS_OPENING, STATUS_PRESSURE
+from .tract import SAFE_FASTMATH
+
+#: |ΔW2/ΔW1 − 1| below which the inertance uses its series.
+INERTANCE_SERIES = 1e-3
+
+
+@njit(cache=True, inline="always")
+def wedge_coefficients(d1, d2, c_visc, c_iner, c_kin):
+    """``(I, R, K)`` of the wedge for openings ``d1, d2 > 0`` (m).
+
+    ``c_visc = 6 μ L / h`` (Pa·s·m), ``c_iner = ρ L / h`` (kg/m³·m⁻¹·m = kg/m³),
+    ``c_kin = k_t ρ / (2 h²)`` (kg/m⁵).
+    """
+    r = d2 / d1
+    e = r - 1.0
+    if abs(e) < INERTANCE_SERIES:
+        ln_ratio = 1.0 - e * (0.5 - e * (1.0 / 3.0 - 0.25 * e))  # ln(r)/(r − 1)
+    else:
+        ln_ratio = np.log(r) / e
+    inertance = c_iner * ln_ratio / d1
+    resistance = c_visc * (d1 + d2) / (d1 * d1 * d2 * d2)
+    dmin = min(d1, d2)
+    kinetic = c_kin / (dmin * dmin)
+    return inertance, resistance, kinetic
+
+
+@njit(cache=True, inline="always")
+def flow_step(u_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin):
+    """Backward-Euler volume flow ``U`` (m³/s) after one step at the openings ``d1, d2`` (m).
+
+    Solves ``I (U − U_old)/dt = drive − (R + extra_r) U − K |U| U``; ``drive_pa`` is the
+    pressure that drives the flow (``p_sub − p_c`` with its known part), ``extra_r``
+    (Pa·s/m³) the tract's instantaneous resistance when the tract is solved with it.
+    Closed glottis (an opening below :data:`.flow.CLOSURE_FLOOR_M`): U = 0.
+    """
+    if d1 <= CLOSURE_FLOOR_M or d2 <= CLOSURE_FLOOR_M:
+        return 0.0
+    inertance, resistance, kinetic = wedge_coefficients(d1, d2, c_visc, c_iner, c_kin)
+    b = inertance * inv_dt + resistance + extra_r
+    c = inertance * inv_dt * u_old + drive_pa
+    ac = abs(c)
+    u = 2.0 * ac / (b + np.sqrt(b * b + 4.0 * kinetic * ac))
+    return u if c >= 0.0 else -u
+
+
+@njit(cache=True)
+def rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, u_old, drive_pa, p_c, inv_dt, c_visc, c_iner, c_kin, inv_hh1,
+        m00, m01, m10, m11, k00, k01, k10, k11, g, h0, aero_coef, moment_area, k_hertz):
+    """Right-hand side of the folds with the interactive flow (see :func:`.folds.fold_rhs`)."""
+    d1 = x2 - x0 + g
+    d2 = x3 - x1 + h0
+    u = flow_step(u_old, d1, d2, drive_pa, 0.0, inv_dt, c_visc, c_iner, c_kin)
+    f1, f2 = glottal_load(d1, d2, u * inv_hh1, p_c, aero_coef, moment_area, k_hertz)
+    r0 = -f1 - beta * x4 - p * (k00 * x0 + k01 * x1)
+    r1 = -f2 - beta * x5 - p * (k10 * x0 + k11 * x1)
+    r2 = f1 - beta * x6 - p * (k00 * x2 + k01 * x3)
+    r3 = f2 - beta * x7 - p * (k10 * x2 + k11 * x3)
+    return (x4, x5, x6, x7, m00 * r0 + m01 * r1, m10 * r0 + m11 * r1, m00 * r2 + m01 * r3, m10 * r2 + m11 * r3)
+
+
+@njit(cache=True)
+def rk4(x, p0, pm, p1, beta, u_old, p_c, p_sub, dt, mi, kk, c_visc, c_iner, c_kin, inv_hh1,
+        g, h0, aero_coef, moment_area, k_hertz):
+    """One RK4 step of the folds in place (P at the start, middle and end of the step)."""
+    inv_dt = 1.0 / dt
+    a = (u_old, p_sub - p_c, p_c, inv_dt, c_visc, c_iner, c_kin, inv_hh1, mi[0, 0], mi[0, 1], mi[1, 0], mi[1, 1],
+         kk[0, 0], kk[0, 1], kk[1, 0], kk[1, 1], g, h0, aero_coef, moment_area, k_hertz)
+    x0, x1, x2, x3, x4, x5, x6, x7 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]
+    h = 0.5 * dt
+    a0, a1, a2, a3, a4, a5, a6, a7 = rhs(x0, x1, x2, x3, x4, x5, x6, x7, p0, beta, *a)
+    b0, b1, b2, b3, b4, b5, b6, b7 = rhs(x0 + h * a0, x1 + h * a1, x2 + h * a2, x3 + h * a3,
+                                         x4 + h * a4, x5 + h * a5, x6 + h * a6, x7 + h * a7, pm, beta, *a)
+    c0, c1, c2, c3, c4, c5, c6, c7 = rhs(x0 + h * b0, x1 + h * b1, x2 + h * b2, x3 + h * b3,
+                                         x4 + h * b4, x5 + h * b5, x6 + h * b6, x7 + h * b7, pm, beta, *a)
+    e0, e1, e2, e3, e4, e5, e6, e7 = rhs(x0 + dt * c0, x1 + dt * c1, x2 + dt * c2, x3 + dt * c3,
+                                         x4 + dt * c4, x5 + dt * c5, x6 + dt * c6, x7 + dt * c7, p1, beta, *a)
+    s = dt / 6.0
+    x[0] = x0 + s * (a0 + 2.0 * b0 + 2.0 * c0 + e0)
+    x[1] = x1 + s * (a1 + 2.0 * b1 + 2.0 * c1 + e1)
+    x[2] = x2 + s * (a2 + 2.0 * b2 + 2.0 * c2 + e2)
+    x[3] = x3 + s * (a3 + 2.0 * b3 + 2.0 * c3 + e3)
+    x[4] = x4 + s * (a4 + 2.0 * b4 + 2.0 * c4 + e4)
+    x[5] = x5 + s * (a5 + 2.0 * b5 + 2.0 * c5 + e5)
+    x[6] = x6 + s * (a6 + 2.0 * b6 + 2.0 * c6 + e6)
+    x[7] = x7 + s * (a7 + 2.0 * b7 + 2.0 * c7 + e7)
+
+
+@njit(cache=True, fastmath=SAFE_FASTMATH)
+def modal_free(y, table):
+    """``(Π(0), Π(ℓ))`` after one step with no input, and the input response of Π(0)."""
+    pi0 = 0.0
+    pil = 0.0
+    gain0 = 0.0
+    for k in range(table.shape[1]):
+        a = y[2 * k]
+        b = y[2 * k + 1]
+        yr = table[0, k] * a - table[1, k] * b
+        yi = table[0, k] * b + table[1, k] * a
+        pi0 += table[4, k] * yr - table[5, k] * yi
+        pil += table[6, k] * yr - table[7, k] * yi
+        gain0 += table[4, k] * table[2, k] - table[5, k] * table[3, k]
+    return pi0, pil, gain0
+
+
+@njit(cache=True)
+def run_loop(x, u, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_iner, c_kin, inv_hh1, p_sub,
+             aero_coef, moment_area, k_hertz, modal, damping, opening_limit, pressure_limit, out):
+    """Advance the interactive model ``len(p_steps) − 1`` steps; fill ``out`` (n_steps x 6).
+
+    As :func:`.loop.run_loop`, with the volume flow ``u`` (m³/s) as the flow state,
+    ``inv_hh1 = 1/(h H1)`` (the paper's ``v_o = U/(h H1)``, also the tract's inlet
+    velocity) and ``damping = (β_const, ζ/c, n_update)`` from :func:`damping_array`.
+    Columns of ``out``: opening ΔW1, ``v_o``, lip pressure, counter pressure, β, ΔW2.
+    """
+    n_steps = p_steps.shape[0] - 1
+    beta_const = damping[0]
+    zeta_factor = damping[1]  # β = (ζ/c) √P
+    n_update = int(damping[2])
+    inv_dt = 1.0 / dt
+    beta = beta_const if zeta_factor <= 0.0 else zeta_factor * np.sqrt(p_steps[0])
+    for n in range(n_steps):
+        if zeta_factor > 0.0 and n % n_update == 0:
+            beta = zeta_factor * np.sqrt(p_steps[n])
+        p_c = rho * pi0 if feedback else 0.0
+        p0 = p_steps[n]
+        p1 = p_steps[n + 1]
+        rk4(x, p0, 0.5 * (p0 + p1), p1, beta, u, p_c, p_sub, dt, mi, kk, c_visc, c_iner, c_kin, inv_hh1,
+            g, h0, aero_coef, moment_area, k_hertz)
+        d1 = x[2] - x[0] + g
+        d2 = x[3] - x[1] + h0
+        free0, freel, gain0 = modal_free(y, modal)
+        if feedback:
+            # p_c(t_{n+1}) = ρ (free0 + gain0 (v_n + v_{n+1})), v = U/(h H1)
+            drive = p_sub - rho * (free0 + gain0 * u * inv_hh1)
+            extra = rho * gain0 * inv_hh1
+        else:
+            drive = p_sub
+            extra = 0.0
+        u_new = flow_step(u, d1, d2, drive, extra, inv_dt, c_visc, c_iner, c_kin)
+        v_sum = (u + u_new) * inv_hh1
+        # the tract step with this input (the same as .tract.modal_step)
+        pi0 = 0.0
+        pil = 0.0
+        for k in range(modal.shape[1]):
+            a = y[2 * k]
+            b = y[2 * k + 1]
+            yr = modal[0, k] * a - modal[1, k] * b + modal[2, k] * v_sum
+            yi = modal[0, k] * b + modal[1, k] * a + modal[3, k] * v_sum
+            y[2 * k] = yr
+            y[2 * k + 1] = yi
+            pi0 += modal[4, k] * yr - modal[5, k] * yi
+            pil += modal[6, k] * yr - modal[7, k] * yi
+        u = u_new
+        out[n, 0] = d1
+        out[n, 1] = u * inv_hh1
+        out[n, 2] = rho * pil
+        out[n, 3] = rho * pi0
+        out[n, 4] = beta
+        out[n, 5] = d2
+        if not (np.isfinite(d1) and np.isfinite(x[4]) and np.isfinite(pi0) and np.isfinite(u)):
+            return STATUS_NONFINITE, n, u
+        if abs(d1) > opening_limit or abs(d2) > opening_limit + h0:
+            return STATUS_OPENING, n, u
+        if abs(rho * pi0) > pressure_limit:
+            return STATUS_PRESSURE, n, u
+    return STATUS_OK, n_steps, u
+
+
+def damping_array(cfg: dict, dt: float, c_max: float) -> np.ndarray:
+    """``(β_const, ζ/c, n_update)`` for :func:`run_loop` from ``simulator.damping``.
+
+    ``mode: constant``: β = ``beta_kg_s`` throughout. ``mode: damping_ratio``: β is set
+    every ``update_s`` from P so that the larger modal damping ratio of the folds is
+    ``damping_ratio`` (ζ = β c/√P, see :func:`.physics.modal_damping`), the paper's
+    "adjusted every 100 ms", but from P only, never from the oscillation.
+    """
+    mode = cfg["mode"]
+    if mode == "constant":
+        return np.array([float(cfg["beta_kg_s"]), 0.0, 1.0])
+    if mode == "damping_ratio":
+        n_update = max(1, int(round(float(cfg["update_s"]) / dt)))
+        return np.array([0.0, float(cfg["damping_ratio"]) / c_max, float(n_update)])
+    raise ValueError(f"simulator.damping.mode must be 'constant' or 'damping_ratio', got {mode!r}")

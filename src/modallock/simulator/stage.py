@@ -1,0 +1,151 @@
+"""File-to-file steps of the simulation stage (called by ``workflow/scripts/simulat*.py``).
+
+Each function reads its inputs, runs the model of :mod:`.model` for one variant
+(``source``: ``paper`` or ``interactive``, see :func:`.model.variant_config`) and writes
+its outputs; ``sim_cfg`` is the ``simulator`` section of ``config/config.yaml`` as
+written (the variant's overrides are merged here).
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import pandas as pd
+
+from .glides import (GlideSpec, calibrate, experiment_glides, paper_glides, predicted_dr_table, run_glide,
+                     trajectory)
+from .jumps import JUMP_COLUMNS, analyse_glide
+from .model import VowelModel, variant_config
+from .outputs import plot_glide, write_signals, write_wav
+from .physics import PHYSICS_COLUMNS, glide_physics
+
+log = logging.getLogger(__name__)
+
+#: Columns of the stage's ``jumps.csv``: those of :data:`.jumps.JUMP_COLUMNS` and the variant.
+JUMPS_CSV_COLUMNS = ("glide", "source") + JUMP_COLUMNS[1:]
+
+
+def _mkdirs(*paths) -> None:
+    for path in paths:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+
+
+def run_calibration(table_csv, sim_cfg: dict, source: str) -> pd.DataFrame:
+    """f̃0(P) of the variant ``source`` (p_c = 0) to ``table_csv``."""
+    table = calibrate(variant_config(sim_cfg, source))
+    _mkdirs(table_csv)
+    table.to_csv(table_csv, index=False)
+    log.info("%s: f̃0(P):\n%s", source, table.round(2).to_string())
+    return table
+
+
+def simulate_checked(sim: dict, spec: GlideSpec, calibration: pd.DataFrame, model: VowelModel):
+    """Run ``spec`` with its physics checks: ``(result, f̃0, trajectory, jumps row, physics row)``.
+
+    Besides the glide itself, the same glide from the initial state times
+    ``1 + simulator.physics.perturbation`` (the chaos check) and at half the time step
+    (the step check) are run.
+    """
+    pcfg = sim["physics"]
+    res, f_tilde = run_glide(sim, spec, calibration, model)
+    traj = trajectory(sim, spec, res, f_tilde).assign(source=model.source)
+    row = analyse_glide(traj, model.f1_hz, sim["jumps"])
+    perturbed = VowelModel(sim, spec.vowel, area=model.area)
+    perturbed.initial_scale = 1.0 + float(pcfg["perturbation"])
+    res_p, f_p = run_glide(sim, spec, calibration, perturbed)
+    traj_p = trajectory(sim, spec, res_p, f_p)
+    half = VowelModel(sim, spec.vowel, dt=model.dt / 2, area=model.area)
+    res_h, f_h = run_glide(sim, spec, calibration, half)
+    row_h = analyse_glide(trajectory(sim, spec, res_h, f_h), half.f1_hz, sim["jumps"])
+    physics = glide_physics(res, model, spec, traj["f0_hz"].to_numpy(float), traj_p["f0_hz"].to_numpy(float), row,
+                            row_h, pcfg)
+    return res, f_tilde, traj, dict(row, source=model.source), physics
+
+
+def run_glide_files(calibration_csv, wav, trajectory_csv, signals, png, physics_csv, sim_cfg: dict, source: str,
+                    glide: str) -> dict:
+    """One of ``simulator.glides`` of the variant ``source``: WAV, signals, trajectory, figure, physics row."""
+    sim = variant_config(sim_cfg, source)
+    spec = paper_glides(sim)[glide]
+    model = VowelModel(sim, spec.vowel)
+    res, f_tilde, traj, _, physics = simulate_checked(sim, spec, pd.read_csv(calibration_csv), model)
+    _mkdirs(wav, trajectory_csv, signals, png, physics_csv)
+    traj.to_csv(trajectory_csv, index=False)
+    write_wav(wav, res, sim["wav_peak"])
+    write_signals(signals, res, f_tilde)
+    pd.DataFrame([physics], columns=list(PHYSICS_COLUMNS)).to_csv(physics_csv, index=False)
+    plot_glide(png, res, traj, model.f1_hz, glide_title(spec, source, physics), sim["spectrogram"])
+    log.info("%s glide %s: F1 = %.1f Hz, %d frames, physics %s", source, glide, model.f1_hz, len(traj),
+             "pass" if physics["passes"] else f"FAIL ({physics['failed']})")
+    return physics
+
+
+def glide_title(spec: GlideSpec, source: str, physics: dict) -> str:
+    """Figure title: the glide, its variant and its physics verdict."""
+    fb = "with" if spec.feedback else "without"
+    verdict = "physics limits met" if physics["passes"] else f"breaks: {physics['failed'].replace(';', ', ')}"
+    return (f"{spec.name} [{source}]: {spec.f_start_hz:.0f} → {spec.f_end_hz:.0f} Hz, {spec.duration_s:g} s, "
+            f"{fb} feedback\n{verdict}")
+
+
+def run_jumps(trajectory_csvs, jumps_csv, sim_cfg: dict) -> pd.DataFrame:
+    """``jumps.csv`` (one row per glide and variant) from the trajectories of every variant."""
+    rows = []
+    for path in trajectory_csvs:
+        traj = pd.read_csv(path)
+        source = str(traj["source"].iloc[0]) if "source" in traj else "paper"
+        f1 = VowelModel(variant_config(sim_cfg, source), traj["vowel"].iloc[0]).f1_hz
+        rows.append(dict(analyse_glide(traj, f1, sim_cfg["jumps"]), source=source))
+    table = pd.DataFrame(rows, columns=list(JUMPS_CSV_COLUMNS))
+    _mkdirs(jumps_csv)
+    table.to_csv(jumps_csv, index=False)
+    log.info("\n%s", table.to_string())
+    return table
+
+
+def run_physics(row_csvs, physics_csv) -> pd.DataFrame:
+    """``physics.csv``: the per-glide physics rows of every variant in one table."""
+    table = pd.concat([pd.read_csv(p) for p in row_csvs], ignore_index=True)[list(PHYSICS_COLUMNS)]
+    _mkdirs(physics_csv)
+    table.to_csv(physics_csv, index=False)
+    log.info("\n%s", table.to_string())
+    return table
+
+
+def run_predicted(calibration_csv, trajectory_csv, physics_csv, figures_dir, sim_cfg: dict, stimuli_cfg: dict,
+                  source: str, vowel: str) -> pd.DataFrame:
+    """Predicted trajectories of the experiment's glides over ``vowel`` (variant ``source``),
+    their physics rows and one figure per glide."""
+    sim = variant_config(sim_cfg, source)
+    calibration = pd.read_csv(calibration_csv)
+    model = VowelModel(sim, vowel)
+    Path(figures_dir).mkdir(parents=True, exist_ok=True)
+    tables, rows = [], []
+    for label, spec in experiment_glides(stimuli_cfg, vowel).items():
+        res, _, traj, _, physics = simulate_checked(sim, spec, calibration, model)
+        tables.append(traj.assign(f1_hz=model.f1_hz))
+        rows.append(physics)
+        plot_glide(Path(figures_dir) / f"{label}.png", res, traj, model.f1_hz,
+                   "predicted " + glide_title(spec, source, physics), sim["spectrogram"])
+        log.info("%s %s: F1 = %.1f Hz, physics %s", source, label, model.f1_hz,
+                 "pass" if physics["passes"] else f"FAIL ({physics['failed']})")
+    _mkdirs(trajectory_csv, physics_csv)
+    out = pd.concat(tables)
+    out.to_csv(trajectory_csv, index=False)
+    pd.DataFrame(rows, columns=list(PHYSICS_COLUMNS)).to_csv(physics_csv, index=False)
+    return out
+
+
+def run_predicted_dr(trajectory_csvs, table_csv, f_low_hz: float, dr_cfg: dict) -> pd.DataFrame:
+    """``predicted_dr.csv``: DR of each predicted trajectory (with its variant)."""
+    trajectories = pd.concat(pd.read_csv(p) for p in trajectory_csvs)
+    parts = []
+    for source, part in trajectories.groupby("source", sort=False):
+        parts.append(predicted_dr_table(part, f_low_hz, dr_cfg).assign(source=source))
+    table = pd.concat(parts, ignore_index=True)
+    _mkdirs(table_csv)
+    table.to_csv(table_csv, index=False)
+    log.info("\n%s", table.to_string())
+    return table
+
