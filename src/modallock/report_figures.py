@@ -117,7 +117,10 @@ def plot_locking_sketch(rise_csv: str | Path, fall_csv: str | Path, jumps_csv: s
     """
     plt = _pyplot()
     rise, fall = pd.read_csv(rise_csv), pd.read_csv(fall_csv)
-    jumps = pd.read_csv(jumps_csv).set_index("glide")
+    jumps = pd.read_csv(jumps_csv)
+    if "source" in jumps:  # the sketch draws the paper's variant (the glides it reads)
+        jumps = jumps[jumps["source"] == "paper"]
+    jumps = jumps.set_index("glide")
     offset = rise["time_s"].max()
     fig, ax = plt.subplots(figsize=(7.5, 3.8))
     for k, (part, shift) in enumerate(((rise, 0.0), (fall, offset))):

@@ -6,7 +6,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from modallock.simulator.jumps import JUMP_COLUMNS
+from modallock.simulator.physics import PHYSICS_COLUMNS
+from modallock.simulator.stage import COMPARISON_COLUMNS, JUMPS_CSV_COLUMNS
 
 pytestmark = pytest.mark.workflow
 
@@ -27,22 +28,37 @@ def test_simulation_stage_runs_and_writes_its_tables(workflow_copy):
                             "feedback": False},
     }
     workflow_copy.config_path.write_text(yaml.safe_dump(cfg, sort_keys=False, allow_unicode=True))
-    targets = ["results/simulation/jumps.csv", "results/simulation/predicted_dr.csv"]
+    targets = ["results/simulation/jumps.csv", "results/simulation/predicted_dr.csv",
+               "results/simulation/physics.csv", "results/simulation/comparison.csv"]
     jobs = workflow_copy.planned_jobs(*targets)
-    assert jobs["simulate_glide"] == 2 and jobs["simulate_predicted"] == 1 and jobs["simulation_calibrate"] == 1
+    # two glides and one vowel, for each of the two variants; one calibration
+    assert jobs["simulate_glide"] == 4 and jobs["simulate_predicted"] == 2 and jobs["simulation_calibrate"] == 1
     workflow_copy.run(*targets)
     out = workflow_copy.root / "results" / "simulation"
     jumps = pd.read_csv(out / "jumps.csv")
-    assert list(jumps.columns) == list(JUMP_COLUMNS)
-    assert sorted(jumps["glide"]) == ["short_fall_nofb", "short_rise"]
+    assert list(jumps.columns) == list(JUMPS_CSV_COLUMNS)
+    assert sorted(zip(jumps["source"], jumps["glide"])) == [
+        ("interactive", "short_fall_nofb"), ("interactive", "short_rise"), ("paper", "short_fall_nofb"),
+        ("paper", "short_rise")]
     assert (jumps["f1_hz"].round() == 647).all()
+    physics = pd.read_csv(out / "physics.csv")
+    assert list(physics.columns) == list(PHYSICS_COLUMNS)
+    # 2 glides + 4 predicted glides per variant
+    assert len(physics) == 12 and physics.groupby("source").size().to_dict() == {"interactive": 6, "paper": 6}
+    paper_rise = physics[(physics["source"] == "paper") & (physics["glide"] == "short_rise")].iloc[0]
+    assert paper_rise["power_ratio"] > 1.05 and not paper_rise["passes"]  # the stiff source creates energy
+    assert (physics.loc[physics["source"] == "interactive", "power_ratio"] <= 1.05).all()
+    comparison = pd.read_csv(out / "comparison.csv")
+    assert list(comparison.columns) == list(COMPARISON_COLUMNS) and len(comparison) == 4
     dr = pd.read_csv(out / "predicted_dr.csv")
-    assert list(dr.columns) == ["vowel", "direction", "speed", "f1_hz", "t_A", "t_B", "t_a", "t_b", "dr"]
-    assert len(dr) == 4 and set(dr["vowel"]) == {"a"}
+    assert list(dr.columns) == ["vowel", "direction", "speed", "f1_hz", "t_A", "t_B", "t_a", "t_b", "dr", "source"]
+    assert len(dr) == 4 and set(dr["vowel"]) == {"a"} and set(dr["source"]) == {"interactive"}
     for glide in ("short_rise", "short_fall_nofb"):
         for ext in ("wav", "csv", "png"):
             assert (out / "glides" / f"{glide}.{ext}").stat().st_size > 0
         traj = pd.read_csv(out / "glides" / f"{glide}.csv")
         assert {"time_s", "f_tilde_hz", "f0_hz", "glottal_flow_cm3_s", "opening_amplitude_mm"} <= set(traj.columns)
-    for log in ("calibrate", "glide_short_rise", "jumps", "predicted_a", "predicted_dr"):
+    for log in ("calibrate", "glide_short_rise", "jumps", "physics", "predicted_a", "predicted_dr", "comparison",
+                "interactive/glide_short_rise", "interactive/predicted_a"):
         assert (workflow_copy.root / "logs" / "simulation" / f"{log}.log").is_file()
+    assert (out / "interactive" / "glides" / "short_rise.png").stat().st_size > 0

@@ -125,3 +125,24 @@ rule simulation_predicted_dr:
         "logs/simulation/predicted_dr.log",
     script:
         "../scripts/simulation_predicted_dr.py"
+
+
+# The variants side by side. A peer synthesiser's table with the jumps.csv columns and
+# `source` (e.g. results/simulation/vtl/jumps.csv) is compared by adding it here.
+SIM_JUMPS_TABLES = [f"{SIM_DIR}/jumps.csv"]
+
+rule simulation_comparison:
+    input:
+        jumps=SIM_JUMPS_TABLES,
+        physics=rules.simulation_physics.output.table,
+        code=script_code("simulation_comparison.py"),
+    output:
+        table=report(f"{SIM_DIR}/comparison.csv", category="5. Simulation", caption="../report/comparison.rst"),
+        markdown=f"{SIM_DIR}/comparison.md",
+    log:
+        "logs/simulation/comparison.log",
+    script:
+        "../scripts/simulation_comparison.py"
+
+
+ALL_TARGETS.extend(rules.simulation_comparison.output)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from .glides import (GlideSpec, calibrate, experiment_glides, paper_glides, predicted_dr_table, run_glide,
@@ -101,6 +102,41 @@ def run_jumps(trajectory_csvs, jumps_csv, sim_cfg: dict) -> pd.DataFrame:
     _mkdirs(jumps_csv)
     table.to_csv(jumps_csv, index=False)
     log.info("\n%s", table.to_string())
+    return table
+
+
+#: Columns of the side-by-side comparison of the variants (and of any peer's jumps.csv).
+COMPARISON_COLUMNS = ("source", "glide", "direction", "f1_hz", "n_jumps", "jump_from_hz", "jump_to_hz", "jump_hz",
+                      "lock_f0_hz", "lock_over_f1", "phi_hz", "lock_duration_s", "physics_passes", "physics_failed")
+
+
+def comparison_table(jumps_csvs, physics_csv=None) -> pd.DataFrame:
+    """The variants side by side: jumps, plateau relative to F1, φ, and the physics verdict.
+
+    ``jumps_csvs`` is any list of tables with the ``jumps.csv`` columns and ``source``
+    (this stage's, a peer synthesiser's); ``physics_csv`` adds the verdict where a
+    (glide, source) has a physics row (a peer without one gets NaN).
+    """
+    jumps = pd.concat([pd.read_csv(p) for p in jumps_csvs], ignore_index=True)
+    if "source" not in jumps:
+        raise ValueError(f"{', '.join(map(str, jumps_csvs))}: a jumps table needs a 'source' column")
+    out = jumps.assign(jump_hz=jumps["jump_to_hz"] - jumps["jump_from_hz"],
+                       lock_over_f1=jumps["lock_f0_hz"] / jumps["f1_hz"])
+    if physics_csv is not None:
+        ph = pd.read_csv(physics_csv)[["glide", "source", "passes", "failed"]]
+        out = out.merge(ph.rename(columns={"passes": "physics_passes", "failed": "physics_failed"}),
+                        on=["glide", "source"], how="left")
+    else:
+        out = out.assign(physics_passes=np.nan, physics_failed=np.nan)
+    return out[list(COMPARISON_COLUMNS)]
+
+
+def run_comparison(jumps_csvs, physics_csv, table_csv, table_md) -> pd.DataFrame:
+    """``comparison.csv`` / ``.md``: :func:`comparison_table` of the given jumps tables."""
+    table = comparison_table(jumps_csvs, physics_csv)
+    _mkdirs(table_csv, table_md)
+    table.to_csv(table_csv, index=False)
+    Path(table_md).write_text(table.to_markdown(index=False, floatfmt=".3g") + "\n")
     return table
 
 
