@@ -3,7 +3,7 @@ at each reconstructed parameter moved one step down and up.
 
 The reconstruction's parameters (config ``simulator``) are not the paper's (those are in
 works not available here); they were chosen so that the glides over the [ø:] stand-in
-show what the issue asks. This script shows that they do not merely sit on a knife
+show the paper's locking figures. This script shows that they do not merely sit on a knife
 edge: for each parameter of ``STEPS`` it reruns the acceptance glides
 (:mod:`modallock.simulator.acceptance`) with the parameter one step lower and higher,
 and prints per run the rising jump, the least sustain ratio, the largest deviation

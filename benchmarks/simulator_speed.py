@@ -14,6 +14,10 @@ flow's division, the log of the aerodynamic force and the 2x2 solves: latency, n
 arithmetic) a little over half, the modal tract step (2(N + 1) independent
 multiply-adds, vectorised) a third, the controller and the output the rest.
 
+Then the same glide with the interactive source (``simulator.source: interactive``, the
+flow solved with the tract at each step) and its factor on the last line,
+``interactive_real_time_factor=<…>`` (the project's target: at least 30, median, one core).
+
     python benchmarks/simulator_speed.py [--repeats 9]
 """
 
@@ -28,7 +32,7 @@ from numba import njit
 
 from modallock.config import load_config
 from modallock.simulator import loop
-from modallock.simulator.model import VowelModel
+from modallock.simulator.model import VowelModel, variant_config
 from modallock.simulator.folds import rk4_step
 from modallock.simulator.tract import cn_step, modal_step
 
@@ -92,6 +96,20 @@ def main() -> None:
     print(f"CPU-time real-time factor {args.duration / cpu:.1f} (simulated s per CPU s: what one undisturbed core "
           f"would give); fastest run {args.duration / min(walls):.1f}")
     print(f"real_time_factor={args.duration / med:.1f}")
+
+    inter = VowelModel(variant_config(sim, "interactive"), "oe")
+    inter.simulate(p_steps[:100], feedback=True)  # compile or load the cache
+    walls, cpus = [], []
+    for _ in range(args.repeats):
+        t0, c0 = time.perf_counter(), time.process_time()
+        inter.simulate(p_steps, feedback=True)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
+    med_i, cpu_i = statistics.median(walls), statistics.median(cpus)
+    print(f"interactive source, same glide: median wall {med_i:.3f} s (fastest {min(walls):.3f}, slowest "
+          f"{max(walls):.3f}), CPU {cpu_i:.3f} s ({med_i / n * 1e6:.3f} µs/step wall); CPU-time factor "
+          f"{args.duration / cpu_i:.1f}")
+    print(f"interactive_real_time_factor={args.duration / med_i:.1f}")
 
 
 @njit

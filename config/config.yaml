@@ -597,6 +597,17 @@ simulator:
       damping_ratio_max: 0.2
       chaos_f0_diff_hz: 1.0
       step_jump_diff_hz: 5.0
+  # Predicted population (simulator/population.py): n_draws virtual speakers, each with
+  # both tracts' lengths scaled so that F1 of [i] is uniform over f1_i_range_hz (Story's
+  # 312 Hz lies inside; 270–350 Hz spans adult female [i], Hillenbrand et al. 1995, JASA
+  # 97:3099) and p_sub uniform over p_sub_range_pa (conversational to loud speech, Titze
+  # 1994); the vowel effect's 95 % interval by n_bootstrap resamples of the draws.
+  population:
+    n_draws: 20
+    seed: 20261215
+    f1_i_range_hz: [270.0, 350.0]
+    p_sub_range_pa: [500.0, 1000.0]
+    n_bootstrap: 2000
   # Damping law of the interactive source (simulator/interactive.py): "damping_ratio"
   # sets β every update_s from P so that the folds' larger modal damping ratio is
   # damping_ratio (the paper's 100 ms update, from P only, never from the amplitude);

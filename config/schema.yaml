@@ -404,6 +404,16 @@ properties:
               damping_ratio_max: {type: number, exclusiveMinimum: 0}
               chaos_f0_diff_hz: {type: number, minimum: 0}
               step_jump_diff_hz: {type: number, minimum: 0}
+      population:
+        type: object
+        additionalProperties: false
+        required: [n_draws, seed, f1_i_range_hz, p_sub_range_pa, n_bootstrap]
+        properties:
+          n_draws: {type: integer, minimum: 1, maximum: 10000}
+          seed: {type: integer, minimum: 0}
+          f1_i_range_hz: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/frequency_hz"}}
+          p_sub_range_pa: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}}
+          n_bootstrap: {type: integer, minimum: 100}
       damping:
         type: object
         additionalProperties: false

@@ -146,3 +146,27 @@ rule simulation_comparison:
 
 
 ALL_TARGETS.extend(rules.simulation_comparison.output)
+
+
+# Predictions over a population of tracts and voices (the predicting variant only).
+rule simulation_population:
+    input:
+        calibration=rules.simulation_calibrate.output.table,
+        code=script_code("simulation_population.py"),
+    output:
+        population=f"{SIM_DIR}/predicted_population.csv",
+        effect=f"{SIM_DIR}/predicted_effect.csv",
+        figure=report(f"{SIM_DIR}/predicted_effect.png", category="5. Simulation",
+                      caption="../report/predicted_effect.rst"),
+    params:
+        sim=SIM,
+        stimuli=config["stimuli"],
+        dr=config["analysis"]["dr"],
+        source=PREDICTING,
+    log:
+        "logs/simulation/population.log",
+    script:
+        "../scripts/simulation_population.py"
+
+
+ALL_TARGETS.extend(rules.simulation_population.output)

@@ -1,4 +1,4 @@
-"""The issue's acceptance checks of the simulated glides, as named numbers with their limits.
+"""The acceptance checks of the simulated glides, as named numbers with their limits.
 
 Paper, "f0–F1 crossover" and "Glides near subharmonics of F1"; the checks are those of
 the simulator's acceptance (tests/simulator/test_simulation.py asserts each one, and
@@ -14,7 +14,7 @@ the simulator's acceptance (tests/simulator/test_simulation.py asserts each one,
   half peak-to-peak falls below ``sustain_fraction`` of the controller's target.
 
 Each check is a :class:`Check` with its value, its limit and a margin in the direction
-of passing (``margin >= 0`` passes, as the issue's "at least"), so that a parameter scan
+of passing (``margin >= 0`` passes, as "at least" reads), so that a parameter scan
 can say not only whether a set passes but by how much.
 """
 
@@ -28,7 +28,7 @@ import pandas as pd
 #: The glides the checks need (``simulator.glides`` names).
 ACCEPTANCE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_fall_nofb", "oe_sub_rise", "oe_sub_fall")
 
-#: The issue's limits (fixed by the issue, not project parameters).
+#: The acceptance limits of the paper-variant reconstruction (fixed targets, not model parameters).
 MIN_RISING_JUMP_HZ = 100.0
 LOCK_TOLERANCE = 0.05
 BELOW_F1 = 0.9

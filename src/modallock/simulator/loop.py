@@ -135,7 +135,8 @@ def _flush_stale_cache() -> None:
 
     Numba validates a cache entry against the source file of the cached function only
     (``loop.py``), not against the kernels it calls from ``folds``, ``flow`` and
-    ``tract``; after an edit of those the stale code would run. A digest of all four
+    ``tract`` (nor for the interactive source's loop, against ``interactive.py`` only); after
+    an edit of those the stale code would run. A digest of all four
     sources is kept next to the cache; when it differs the cache indexes of the loop and
     of every kernel it calls are flushed, so the next call recompiles (once) and caches
     again.
@@ -145,12 +146,15 @@ def _flush_stale_cache() -> None:
 
     here = Path(__file__).resolve().parent
     digest = hashlib.sha256(
-        b"".join((here / name).read_bytes() for name in ("loop.py", "folds.py", "flow.py", "tract.py"))
+        b"".join((here / name).read_bytes()
+                 for name in ("loop.py", "folds.py", "flow.py", "tract.py", "interactive.py"))
     ).hexdigest()[:16]
-    from . import flow, folds, tract
+    from . import flow, folds, interactive, tract
 
     kernels = (run_loop, folds.rk4_step, folds.fold_rhs, flow.flow_velocity, flow.flow_velocity_open,
-               flow.glottal_load, flow.open_load, flow.f1_shape, tract.cn_step, tract.modal_step)
+               flow.glottal_load, flow.open_load, flow.f1_shape, tract.cn_step, tract.modal_step,
+               interactive.run_loop, interactive.rk4, interactive.rhs, interactive.flow_step,
+               interactive.wedge_coefficients, interactive.modal_free)
     try:
         stamp = Path(run_loop._cache.cache_path) / "run_loop.sources"
         if not stamp.is_file() or stamp.read_text() != digest:

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import interactive, loop
+from . import loop  # noqa: I001 - first: its cache check imports the interactive loop
+from . import interactive
 from .controls import DampingController
 from .folds import FoldParameters
 from .tract import (AreaFunction, TractFEM, assemble, crank_nicolson, modal_crank_nicolson, read_area_function,

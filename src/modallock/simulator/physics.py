@@ -15,6 +15,8 @@ Each simulated glide is checked against what a vocal apparatus can do; the limit
 * **particle velocity**: the largest glottal exit velocity ``U / (h ΔW1)`` against the
   Bernoulli limit ``sqrt(2 p_sub / ρ)``, the speed that the whole driving pressure can
   give to the air.
+  For information, ``transglottal_limit_m_s`` is the same speed for the largest
+  transglottal pressure ``p_sub − min p_c`` (a negative counter pressure adds to the drive).
 * **fold overlap**: the largest ``−ΔW1`` (mm): how far the Hertz contact lets the folds
   pass through each other.
 * **damping ratio**: of the folds' two modes at the pitch parameter P(t), with
@@ -41,7 +43,8 @@ from scipy.linalg import eigh
 PHYSICS_COLUMNS = (
     "glide", "source", "vowel", "direction", "feedback", "duration_s", "p_sub_pa", "lung_power_w",
     "tract_power_w", "power_ratio_mean", "power_ratio", "pc_rms_over_psub_max", "velocity_max_m_s",
-    "bernoulli_limit_m_s", "velocity_over_bernoulli_max", "fold_overlap_max_mm", "beta_min_kg_s", "beta_max_kg_s",
+    "bernoulli_limit_m_s", "velocity_over_bernoulli_max", "transglottal_limit_m_s", "velocity_over_transglottal_max",
+    "fold_overlap_max_mm", "beta_min_kg_s", "beta_max_kg_s",
     "damping_ratio_min", "damping_ratio_max", "beta_limit_fraction", "chaos_f0_diff_hz", "chaos_frames",
     "step_jump_diff_hz", "passes", "failed",
 )
@@ -237,6 +240,7 @@ def glide_physics(res, model, spec, f0: np.ndarray, f0_perturbed: np.ndarray, ju
         "pc_rms_over_psub_max": float(windowed_rms(p_c, n_window).max() / model.p_sub),
         "velocity_max_m_s": float(velocity.max()), "bernoulli_limit_m_s": limit_v,
         "velocity_over_bernoulli_max": float(velocity.max() / limit_v),
+        "transglottal_limit_m_s": bernoulli_limit(model.p_sub - min(0.0, float(p_c.min())), model.rho),
         "fold_overlap_max_mm": fold_overlap_max_mm(res.opening_m),
         "beta_min_kg_s": float(res.beta_kg_s.min()), "beta_max_kg_s": float(res.beta_kg_s.max()),
         "damping_ratio_min": float(zeta.min()), "damping_ratio_max": float(zeta.max()),
@@ -244,6 +248,7 @@ def glide_physics(res, model, spec, f0: np.ndarray, f0_perturbed: np.ndarray, ju
         "chaos_f0_diff_hz": chaos, "chaos_frames": chaos_frames,
         "step_jump_diff_hz": step_difference(jumps_row, jumps_row_half_step),
     }
+    row["velocity_over_transglottal_max"] = float(velocity.max() / row["transglottal_limit_m_s"])
     failed = failed_limits(row, cfg["limits"])
     row["passes"] = not failed
     row["failed"] = ";".join(failed)

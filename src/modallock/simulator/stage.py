@@ -185,3 +185,26 @@ def run_predicted_dr(trajectory_csvs, table_csv, f_low_hz: float, dr_cfg: dict) 
     log.info("\n%s", table.to_string())
     return table
 
+
+
+def run_population(calibration_csv, population_csv, effect_csv, figure_png, sim_cfg: dict, stimuli_cfg: dict,
+                   dr_cfg: dict, source: str) -> pd.DataFrame:
+    """``predicted_population.csv``, ``predicted_effect.csv`` and the effect figure (variant ``source``);
+    the figure places the paper's fixed vowel effect (Table 2) on the predicted draws."""
+    from ..paper import paper_values
+    from .population import effect_table, plot_effect, simulate_population
+
+    table2 = paper_values("table2")
+    paper_effect = float(table2.loc[table2.iloc[:, 0] == "vowel"].iloc[0, 1])
+
+    sim = variant_config(sim_cfg, source)
+    pop_cfg = sim["population"]
+    population = simulate_population(sim, stimuli_cfg, dr_cfg, pd.read_csv(calibration_csv), pop_cfg)
+    effect = effect_table(population, source, int(pop_cfg["seed"]), int(pop_cfg["n_bootstrap"]))
+    _mkdirs(population_csv, effect_csv, figure_png)
+    population.to_csv(population_csv, index=False)
+    effect.to_csv(effect_csv, index=False)
+    plot_effect(population, effect, paper_effect, figure_png)
+    log.info("%s: %d DR values (%d NaN); effect\n%s", source, len(population), int(population["dr"].isna().sum()),
+             effect.to_string(index=False))
+    return population
