@@ -145,6 +145,28 @@ def modal_free(y, table):
     return pi0, pil, gain0
 
 
+@njit(cache=True, fastmath=SAFE_FASTMATH)
+def modal_step_free(y, u, table):
+    """:func:`.tract.modal_step` in place, returning ``(Π(0), Π(ℓ))`` and, from the same
+    pass, the free part of the next step's ``Π(0)`` (the input-free response of ``y``)."""
+    pi0 = 0.0
+    pil = 0.0
+    free0 = 0.0
+    for k in range(table.shape[1]):
+        lr = table[0, k]
+        li = table[1, k]
+        a = y[2 * k]
+        b = y[2 * k + 1]
+        yr = lr * a - li * b + table[2, k] * u
+        yi = lr * b + li * a + table[3, k] * u
+        y[2 * k] = yr
+        y[2 * k + 1] = yi
+        pi0 += table[4, k] * yr - table[5, k] * yi
+        pil += table[6, k] * yr - table[7, k] * yi
+        free0 += table[4, k] * (lr * yr - li * yi) - table[5, k] * (lr * yi + li * yr)
+    return pi0, pil, free0
+
+
 @njit(cache=True)
 def run_loop(x, u, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_iner, c_kin, inv_hh1, p_sub,
              aero_coef, moment_area, k_hertz, modal, damping, opening_limit, pressure_limit, out):
@@ -161,6 +183,7 @@ def run_loop(x, u, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_
     n_update = int(damping[2])
     inv_dt = 1.0 / dt
     beta = beta_const if zeta_factor <= 0.0 else zeta_factor * np.sqrt(p_steps[0])
+    free0, _, gain0 = modal_free(y, modal)  # gain0 is constant; free0 is updated in the tract pass
     for n in range(n_steps):
         if zeta_factor > 0.0 and n % n_update == 0:
             beta = zeta_factor * np.sqrt(p_steps[n])
@@ -171,7 +194,6 @@ def run_loop(x, u, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_
             g, h0, aero_coef, moment_area, k_hertz)
         d1 = x[2] - x[0] + g
         d2 = x[3] - x[1] + h0
-        free0, freel, gain0 = modal_free(y, modal)
         if feedback:
             # p_c(t_{n+1}) = ρ (free0 + gain0 (v_n + v_{n+1})), v = U/(h H1)
             drive = p_sub - rho * (free0 + gain0 * u * inv_hh1)
@@ -181,18 +203,8 @@ def run_loop(x, u, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_
             extra = 0.0
         u_new = flow_step(u, d1, d2, drive, extra, inv_dt, c_visc, c_iner, c_kin)
         v_sum = (u + u_new) * inv_hh1
-        # the tract step with this input (the same as .tract.modal_step)
-        pi0 = 0.0
-        pil = 0.0
-        for k in range(modal.shape[1]):
-            a = y[2 * k]
-            b = y[2 * k + 1]
-            yr = modal[0, k] * a - modal[1, k] * b + modal[2, k] * v_sum
-            yi = modal[0, k] * b + modal[1, k] * a + modal[3, k] * v_sum
-            y[2 * k] = yr
-            y[2 * k + 1] = yi
-            pi0 += modal[4, k] * yr - modal[5, k] * yi
-            pil += modal[6, k] * yr - modal[7, k] * yi
+        # the tract step with this input, and the free response of Π(0) for the next step
+        pi0, pil, free0 = modal_step_free(y, v_sum, modal)
         u = u_new
         out[n, 0] = d1
         out[n, 1] = u * inv_hh1
