@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from modallock.simulator import interactive, physics
@@ -112,3 +113,24 @@ def test_interactive_source_never_gives_the_tract_more_than_the_lungs(config):
     ratios = physics.power_ratios(res.counter_pressure_pa[keep], res.glottal_flow_m3_s[keep], model.p_sub,
                                   int(0.05 / model.dt))
     assert 0.0 < np.nanmax(ratios) <= 1.0
+
+
+def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
+    """A peer synthesiser's table (jumps.csv columns + source, no physics rows) joins the variants."""
+    from modallock.simulator.stage import COMPARISON_COLUMNS, JUMPS_CSV_COLUMNS, comparison_table
+
+    base = {c: np.nan for c in JUMPS_CSV_COLUMNS}
+    ours = pd.DataFrame([dict(base, glide="oe_rise", source="paper", direction="rise", f1_hz=647.0, n_jumps=1,
+                              jump_from_hz=492.0, jump_to_hz=614.0, lock_f0_hz=651.0, phi_hz=135.0)])
+    peer = pd.DataFrame([dict(base, glide="vtl_rise", source="vtl", direction="rise", f1_hz=318.0, n_jumps=1,
+                              jump_from_hz=325.0, jump_to_hz=440.0, lock_f0_hz=325.0)])
+    ours.to_csv(tmp_path / "jumps.csv", index=False)
+    peer.to_csv(tmp_path / "vtl.csv", index=False)
+    pd.DataFrame([{"glide": "oe_rise", "source": "paper", "passes": False, "failed": "power_ratio",
+                   "operating_point": "oe areas x0.1565"}]).to_csv(tmp_path / "physics.csv", index=False)
+    table = comparison_table([tmp_path / "jumps.csv", tmp_path / "vtl.csv"], tmp_path / "physics.csv")
+    assert list(table.columns) == list(COMPARISON_COLUMNS)
+    assert list(table["source"]) == ["paper", "vtl"]
+    np.testing.assert_allclose(table["jump_hz"], [122.0, 115.0])
+    assert table["lock_over_f1"].iloc[1] == pytest.approx(325.0 / 318.0)
+    assert table["physics_failed"].iloc[0] == "power_ratio" and pd.isna(table["physics_passes"].iloc[1])

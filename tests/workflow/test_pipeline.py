@@ -33,7 +33,7 @@ def tiny_pipeline(wf):
         {
             "stimuli": {"sample_rate_hz": 16000},
             "simulator": {"calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2}, "settle_s": 0.2,
-                          "predicted_vowels": ["a", "i"]},
+                          "predicted_vowels": ["a", "i"], "population": {"n_draws": 2}},
             "montecarlo": {"n_tokens": 20000},
             "report": {"locking_sketch": {"rise": "short_rise", "fall": "short_fall"}},
         }

@@ -53,7 +53,7 @@ def plot_glide(path: str | Path, res: SimulationResult, traj: pd.DataFrame, f1_h
     ax.axhline(f1_hz, color="tab:red", ls="--", lw=1.0, label=f"$F_1$ = {f1_hz:.0f} Hz")
     ax.plot(traj["time_s"], traj["f0_hz"], ".", color="tab:orange", ms=2, label="$f_0$ (output)")
     ax.set_ylabel("frequency (Hz)")
-    ax.set_title(title)
+    ax.set_title(title, fontsize=7)
     ax.legend(loc="upper left", fontsize=8)
     step = max(1, len(res.time_s) // 20000)
     ax2.plot(res.time_s[::step], res.glottal_flow_m3_s[::step] * 1e6, lw=0.3, color="k")

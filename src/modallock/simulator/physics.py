@@ -46,7 +46,7 @@ PHYSICS_COLUMNS = (
     "bernoulli_limit_m_s", "velocity_over_bernoulli_max", "transglottal_limit_m_s", "velocity_over_transglottal_max",
     "fold_overlap_max_mm", "beta_min_kg_s", "beta_max_kg_s",
     "damping_ratio_min", "damping_ratio_max", "beta_limit_fraction", "chaos_f0_diff_hz", "chaos_frames",
-    "step_jump_diff_hz", "passes", "failed",
+    "step_jump_diff_hz", "passes", "failed", "operating_point",
 )
 
 #: Jump figures compared by the step check.
@@ -252,4 +252,22 @@ def glide_physics(res, model, spec, f0: np.ndarray, f0_perturbed: np.ndarray, ju
     failed = failed_limits(row, cfg["limits"])
     row["passes"] = not failed
     row["failed"] = ";".join(failed)
+    row["operating_point"] = operating_point(model)
     return row
+
+
+def operating_point(model) -> str:
+    """What the glide's numbers were obtained with: the scalings and the damping law."""
+    vcfg = model.cfg["tract"]["vowels"][model.vowel]
+    fp = model.folds
+    parts = [f"{model.vowel} areas x{vcfg.get('area_scale', 1.0):g}, lengths x{vcfg.get('length_scale', 1.0):g}",
+             f"H0 {fp.h0_m * 1e3:g} mm", f"k_H {fp.k_hertz:g} N/m^1.5", f"p_sub {model.p_sub:g} Pa"]
+    if model.source == "paper":
+        dc = model.cfg["damping_controller"]
+        parts.append(f"beta by the amplitude controller ({dc['envelope_s'] * 1e3:g} ms proportional, "
+                     f"{dc['update_s'] * 1e3:g} ms integral)")
+    else:
+        d = model.cfg["damping"]
+        parts.append(f"damping ratio {d['damping_ratio']:g}, beta from P every {d['update_s'] * 1e3:g} ms"
+                     if d["mode"] == "damping_ratio" else f"beta {d['beta_kg_s']:g} kg/s constant")
+    return "; ".join(parts)

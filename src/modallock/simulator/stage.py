@@ -87,7 +87,7 @@ def glide_title(spec: GlideSpec, source: str, physics: dict) -> str:
     fb = "with" if spec.feedback else "without"
     verdict = "physics limits met" if physics["passes"] else f"breaks: {physics['failed'].replace(';', ', ')}"
     return (f"{spec.name} [{source}]: {spec.f_start_hz:.0f} → {spec.f_end_hz:.0f} Hz, {spec.duration_s:g} s, "
-            f"{fb} feedback\n{verdict}")
+            f"{fb} feedback\n{verdict}\n{physics['operating_point']}")
 
 
 def run_jumps(trajectory_csvs, jumps_csv, sim_cfg: dict) -> pd.DataFrame:
@@ -107,7 +107,8 @@ def run_jumps(trajectory_csvs, jumps_csv, sim_cfg: dict) -> pd.DataFrame:
 
 #: Columns of the side-by-side comparison of the variants (and of any peer's jumps.csv).
 COMPARISON_COLUMNS = ("source", "glide", "direction", "f1_hz", "n_jumps", "jump_from_hz", "jump_to_hz", "jump_hz",
-                      "lock_f0_hz", "lock_over_f1", "phi_hz", "lock_duration_s", "physics_passes", "physics_failed")
+                      "lock_f0_hz", "lock_over_f1", "phi_hz", "lock_duration_s", "physics_passes", "physics_failed",
+                      "operating_point")
 
 
 def comparison_table(jumps_csvs, physics_csv=None) -> pd.DataFrame:
@@ -123,11 +124,11 @@ def comparison_table(jumps_csvs, physics_csv=None) -> pd.DataFrame:
     out = jumps.assign(jump_hz=jumps["jump_to_hz"] - jumps["jump_from_hz"],
                        lock_over_f1=jumps["lock_f0_hz"] / jumps["f1_hz"])
     if physics_csv is not None:
-        ph = pd.read_csv(physics_csv)[["glide", "source", "passes", "failed"]]
+        ph = pd.read_csv(physics_csv)[["glide", "source", "passes", "failed", "operating_point"]]
         out = out.merge(ph.rename(columns={"passes": "physics_passes", "failed": "physics_failed"}),
                         on=["glide", "source"], how="left")
     else:
-        out = out.assign(physics_passes=np.nan, physics_failed=np.nan)
+        out = out.assign(physics_passes=np.nan, physics_failed=np.nan, operating_point=np.nan)
     return out[list(COMPARISON_COLUMNS)]
 
 
