@@ -134,3 +134,9 @@ def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
     np.testing.assert_allclose(table["jump_hz"], [122.0, 115.0])
     assert table["lock_over_f1"].iloc[1] == pytest.approx(325.0 / 318.0)
     assert table["physics_failed"].iloc[0] == "power_ratio" and pd.isna(table["physics_passes"].iloc[1])
+    from modallock.simulator.stage import run_comparison
+
+    run_comparison([tmp_path / "jumps.csv", tmp_path / "vtl.csv"], tmp_path / "physics.csv", tmp_path / "c.csv",
+                   tmp_path / "c.md")
+    lines = (tmp_path / "c.md").read_text().splitlines()
+    assert lines[0].startswith("| source | glide |") and len(lines) == 4 and "| vtl | vtl_rise |" in lines[3]

@@ -137,8 +137,20 @@ def run_comparison(jumps_csvs, physics_csv, table_csv, table_md) -> pd.DataFrame
     table = comparison_table(jumps_csvs, physics_csv)
     _mkdirs(table_csv, table_md)
     table.to_csv(table_csv, index=False)
-    Path(table_md).write_text(table.to_markdown(index=False, floatfmt=".3g") + "\n")
+    Path(table_md).write_text(markdown_table(table))
     return table
+
+
+def markdown_table(table: pd.DataFrame) -> str:
+    """A plain Markdown table of ``table`` (numbers to 3 significant digits, NaN as –)."""
+    def cell(x) -> str:
+        if isinstance(x, (float, np.floating)):
+            return "–" if not np.isfinite(x) else f"{x:.3g}"
+        return "–" if x is None or (isinstance(x, float) and np.isnan(x)) else str(x)
+
+    lines = ["| " + " | ".join(map(str, table.columns)) + " |", "|" + "---|" * len(table.columns)]
+    lines += ["| " + " | ".join(cell(x) for x in row) + " |" for row in table.itertuples(index=False)]
+    return "\n".join(lines) + "\n"
 
 
 def run_physics(row_csvs, physics_csv) -> pd.DataFrame:
