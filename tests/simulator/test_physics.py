@@ -140,3 +140,17 @@ def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
                    tmp_path / "c.md")
     lines = (tmp_path / "c.md").read_text().splitlines()
     assert lines[0].startswith("| source | glide |") and len(lines) == 4 and "| vtl | vtl_rise |" in lines[3]
+
+
+def test_variant_overrides_merge_and_a_misspelt_key_is_named(config):
+    sim = config["simulator"]
+    inter = variant_config(sim, "interactive")
+    assert inter["source"] == "interactive" and "variants" not in inter
+    assert inter["tract"]["vowels"]["oe"]["area_scale"] == 1.0 and sim["tract"]["vowels"]["oe"]["area_scale"] != 1.0
+    assert inter["tract"]["vowels"]["i"] == sim["tract"]["vowels"]["i"]  # untouched entries kept
+    assert variant_config(sim, "paper")["folds"] == sim["folds"]
+    bad = dict(sim, variants={"interactive": {"folds": {"h0mm": 1.0}}})
+    with pytest.raises(KeyError, match=r"simulator\.variants\.interactive\.folds\.h0mm"):
+        variant_config(bad, "interactive")
+    with pytest.raises(KeyError, match="vtl"):
+        variant_config(sim, "vtl")

@@ -37,6 +37,22 @@ def deep_merge(base: dict, overrides: dict) -> dict:
     return out
 
 
+#: Sections whose entries are named by the user (a variant may add new ones).
+OPEN_SECTIONS = ("vowels", "glides")
+
+
+def _check_override_keys(base: dict, overrides: dict, where: str) -> None:
+    """Raise ``KeyError`` naming an override key that the ``simulator`` section does not have."""
+    for key, value in overrides.items():
+        if key not in base:
+            if where.rsplit(".", 1)[-1] in OPEN_SECTIONS:
+                continue
+            raise KeyError(f"{where}.{key} is not a key of the simulator section (have: {', '.join(base)}); "
+                           "fix config/config.yaml")
+        if isinstance(value, dict) and isinstance(base[key], dict):
+            _check_override_keys(base[key], value, f"{where}.{key}")
+
+
 def variant_config(sim_cfg: dict, source: str) -> dict:
     """The ``simulator`` section for the variant ``source``.
 
@@ -46,11 +62,13 @@ def variant_config(sim_cfg: dict, source: str) -> dict:
     Raises
     ------
     KeyError
-        If ``source`` is not one of :data:`SOURCES`.
+        If ``source`` is not one of :data:`SOURCES`, or an override names a key the
+        section does not have (a typo would otherwise be ignored).
     """
     if source not in SOURCES:
         raise KeyError(f"simulator source {source!r} unknown (have: {', '.join(SOURCES)}); see simulator.sources")
     overrides = (sim_cfg.get("variants") or {}).get(source, {})
+    _check_override_keys(sim_cfg, overrides, f"simulator.variants.{source}")
     out = deep_merge({k: v for k, v in sim_cfg.items() if k != "variants"}, overrides)
     out["source"] = source
     return out
