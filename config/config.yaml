@@ -631,9 +631,9 @@ simulator:
         kinetic_coefficient: 1.37
       folds:
         # RECONSTRUCTION, chosen so that the model self-oscillates at all (a scan of
-        # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}, see
-        # docs/simulator-physics.md): a glottis of 1 mm at the trachea end (6 and 12 mm:
-        # no oscillation at ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
+        # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}:
+        # benchmarks/simulator_interactive_scan.py): a glottis of 1 mm at the trachea end
+        # (6 mm: no oscillation at any ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
         # coefficient 1e6 N/m^1.5 keeps the fold overlap below 0.1 mm (1e3: 0.65 mm).
         h0_mm: 1.0
         hertz_n_m1_5: 1.0e+6
@@ -643,8 +643,9 @@ simulator:
         vowels:
           oe: {file: maeda_oe.csv, length_scale: 0.80726, area_scale: 1.0, standin_for: "[ø:] of the paper (F1 = 647 Hz)"}
       # RECONSTRUCTION: damping ratio 0.02, constant along the glide (β set every 100 ms
-      # from P). ζ = 0.05 oscillates only below f̃0 ≈ 350 Hz and ζ = 0.1 (Ishizaka &
-      # Flanagan's open-phase value) nowhere; 0.02 is within the limit 0.2.
+      # from P). In the scan ζ = 0.05 oscillates (at 610 Pa) only at P = 2 (f0 ≈ 280 Hz)
+      # of P = 2, 6, 12 and ζ = 0.1 (Ishizaka & Flanagan's open-phase value) nowhere;
+      # 0.02 is within the limit 0.2.
       damping: {mode: damping_ratio, damping_ratio: 0.02, update_s: 0.1, beta_kg_s: 0.005}
 # <<< simulator config
 
