@@ -2,7 +2,7 @@
 
 Run from the project root::
 
-    python benchmarks/recording_intake.py [--minutes 40] [--repeats 3]
+    python perf/recording_intake.py [--minutes 40] [--repeats 3]
 
 Prints (``name=value`` lines)
 * the peak memory (tracemalloc, MB) of reading every glide window of a ``--minutes``
