@@ -692,7 +692,7 @@ simulator:
       folds:
         # RECONSTRUCTION, chosen so that the model self-oscillates at all (a scan of
         # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}:
-        # benchmarks/simulator_interactive_scan.py): a glottis of 1 mm at the trachea end
+        # perf/simulator_interactive_scan.py): a glottis of 1 mm at the trachea end
         # (6 mm: no oscillation at any ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
         # coefficient 1e6 N/m^1.5 keeps the fold overlap below 0.1 mm (1e3: 0.65 mm).
         h0_mm: 1.0

@@ -312,7 +312,7 @@ def test_layout_module_is_light():
 
 def test_reading_the_windows_of_a_long_stereo_session_costs_the_windows_only(tmp_path, config):
     """A 10-minute stereo session: the analysis reads its glide windows, not the whole file
-    (benchmarks/recording_intake.py measures the 40-minute case)."""
+    (perf/recording_intake.py measures the 40-minute case)."""
     import tracemalloc
 
     fs, minutes = 44100, 10
