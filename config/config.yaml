@@ -567,6 +567,69 @@ simulator:
     dynamic_range_db: 60.0
   # Peak of the normalised lip-pressure WAV, full scale = 1 (project choice).
   wav_peak: 0.9
+  # VocalTractLab 2.4 as an independent peer of the simulator (issue 10 item 4; rules at the
+  # end of workflow/rules/simulation.smk, target simulation_vtl, optional extra "peer").
+  # VTL (Birkholz, vocaltractlab.de; API 2.4.2 in PyPI vocaltractlab-cython 0.0.16) couples
+  # a self-oscillating glottis to its own tube tract; see docs/simulator-peer.md.
+  vtl:
+    # The speaker shipped with VTL (JD3, a male adult) and its glottis model "Triangular
+    # glottis" (Birkholz, Kröger & Neuschaefer-Rube 2011, Interspeech: a two-mass model
+    # driven by the transglottal pressure), selected in a copy of the speaker file; its
+    # glottis shape "modal" (PR = 800 Pa lung pressure; F0 replaced by the command).
+    speaker: JD3
+    glottis_model: Triangular glottis
+    glottis_shape: modal
+    # Constant command before each run (s, project choice, as simulator.settle_s): the
+    # oscillation settles at f_low_hz before the glide starts.
+    settle_s: 0.3
+    # The glide protocol of the issue: commanded F0 f_low -> f_high -> f_low (Hz), linear
+    # in time, duration_s each way (s); JD3's shape "2" ([ø], F1 = 318 Hz from VTL's
+    # transfer function), the same at half speed, and shape "a" (F1 = 668 Hz, above the
+    # whole glide) as the control.
+    runs:
+      shape2: {tract_shape: "2", f_low_hz: 150.0, f_high_hz: 450.0, duration_s: 2.5}
+      shape2_slow: {tract_shape: "2", f_low_hz: 150.0, f_high_hz: 450.0, duration_s: 5.0}
+      shapea: {tract_shape: "a", f_low_hz: 150.0, f_high_hz: 450.0, duration_s: 2.5}
+    # F1 = the lowest peak of VTL's volume-velocity transfer function in this range (Hz),
+    # from this many spectrum samples (2.7 Hz bins at 44.1 kHz; VTL's maximum is 16384).
+    f1_search_hz: [100.0, 1500.0]
+    transfer_function_samples: 16384
+    # f0 by Praat "To Pitch (cc)" (the paper's tracker; analysis.pitch's keys): Praat's
+    # defaults, with a range that holds the whole glide (the commanded 150-450 Hz and f0
+    # a few per cent off it) and the simulator's 5 ms frames (simulator.tracking).
+    pitch:
+      time_step_s: 0.005
+      pitch_floor_hz: 100.0
+      pitch_ceiling_hz: 700.0
+      max_number_of_candidates: 15
+      very_accurate: false
+      silence_threshold: 0.03
+      voicing_threshold: 0.45
+      octave_cost: 0.01
+      octave_jump_cost: 0.35
+      voiced_unvoiced_cost: 0.14
+    # Frames whose Praat f0 is below this fraction of the command are a period of several
+    # oscillation cycles (VTL passes through period-doubled and -tripled stretches where
+    # f0 leaves F1; project choice: 0.6 lies between 1/2 and the lowest ratio of f0 to the
+    # command on the F1 plateau, 0.74); flagged, and left out of the jump analysis.
+    subharmonic_ratio: 0.6
+    # Jumps by simulator/jumps.py (project choice): VTL's switches between branches take
+    # 50-150 ms (through the subharmonic stretch on the rise, a fast slide on the fall), so
+    # simulator.jumps' 40 Hz within 30 ms finds none of them. A 0.15 s window spans them;
+    # with it the least change is raised to 60 Hz, over three times what the command itself
+    # moves in the window (18 Hz at 120 Hz/s), so that following a fast command is not a
+    # jump (40 Hz within 0.15 s counts shape "a"'s 27 Hz step near 2 f0 = F1 as one; 60 Hz
+    # within 0.2 s gives the same jumps; measured in docs/simulator-peer.md).
+    jumps:
+      jump_min_hz: 60.0
+      jump_window_s: 0.15
+      jump_context_s: 0.02
+      leave_tolerance: 0.04
+    # The plateau of summary.csv: frames with |f0/F1 - 1| <= lock_tolerance (project
+    # choice, the simulator's leave_tolerance).
+    lock_tolerance: 0.04
+    # Peak of the written WAV, full scale = 1 (as simulator.wav_peak).
+    wav_peak: 0.9
 # <<< simulator config
 
 report:

@@ -515,6 +515,59 @@ properties:
           max_hz: {$ref: "#/$defs/frequency_hz"}
           dynamic_range_db: {type: number, exclusiveMinimum: 0, maximum: 200}
       wav_peak: {type: number, exclusiveMinimum: 0, maximum: 1}
+      vtl:
+        type: object
+        additionalProperties: false
+        required: [speaker, glottis_model, glottis_shape, settle_s, runs, f1_search_hz, transfer_function_samples,
+                   pitch, subharmonic_ratio, jumps, lock_tolerance, wav_peak]
+        properties:
+          speaker: {type: string, minLength: 1}
+          glottis_model: {enum: ["Geometric glottis", "Two-mass model", "Triangular glottis"]}
+          glottis_shape: {type: string, minLength: 1}
+          settle_s: {type: number, minimum: 0, maximum: 10}
+          runs:
+            type: object
+            minProperties: 1
+            propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [tract_shape, f_low_hz, f_high_hz, duration_s]
+              properties:
+                tract_shape: {type: string, minLength: 1}
+                f_low_hz: {type: number, minimum: 40, maximum: 600}
+                f_high_hz: {type: number, minimum: 40, maximum: 600}
+                duration_s: {type: number, exclusiveMinimum: 0, maximum: 60}
+          f1_search_hz: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/frequency_hz"}}
+          transfer_function_samples: {type: integer, minimum: 512, maximum: 16384}
+          pitch:
+            type: object
+            additionalProperties: false
+            required: [time_step_s, pitch_floor_hz, pitch_ceiling_hz, max_number_of_candidates, very_accurate,
+                       silence_threshold, voicing_threshold, octave_cost, octave_jump_cost, voiced_unvoiced_cost]
+            properties:
+              time_step_s: {type: [number, "null"], minimum: 0, maximum: 0.1}
+              pitch_floor_hz: {$ref: "#/$defs/frequency_hz"}
+              pitch_ceiling_hz: {$ref: "#/$defs/frequency_hz"}
+              max_number_of_candidates: {type: integer, minimum: 2, maximum: 100}
+              very_accurate: {type: boolean}
+              silence_threshold: {type: number, minimum: 0, maximum: 1}
+              voicing_threshold: {type: number, minimum: 0, maximum: 1}
+              octave_cost: {type: number, minimum: 0, maximum: 1}
+              octave_jump_cost: {type: number, minimum: 0, maximum: 10}
+              voiced_unvoiced_cost: {type: number, minimum: 0, maximum: 10}
+          subharmonic_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
+          jumps:
+            type: object
+            additionalProperties: false
+            required: [jump_min_hz, jump_window_s, jump_context_s, leave_tolerance]
+            properties:
+              jump_min_hz: {type: number, exclusiveMinimum: 0}
+              jump_window_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+              jump_context_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+              leave_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+          lock_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+          wav_peak: {type: number, exclusiveMinimum: 0, maximum: 1}
   # <<< simulator schema
   report:
     type: object

@@ -90,3 +90,46 @@ rule simulation_predicted_dr:
         "logs/simulation/predicted_dr.log",
     script:
         "../scripts/simulate_predicted_dr.py"
+
+
+# >>> VocalTractLab peer (issue 10, item 4) -----------------------------------------------
+# VocalTractLab 2.4 over the glide protocol of simulator.vtl: one job per run (a rise and a
+# fall), then vtl/jumps.csv (jumps.csv's columns and source = vtl) and vtl/summary.csv.
+# Needs the optional extra "peer" (vocaltractlab-cython); about 10-20 s of CPU per run, so
+# not part of `all`: `snakemake simulation_vtl`.
+if "vtl" in SIM:
+    VTL = SIM["vtl"]
+    VTL_RUNS = list(VTL["runs"])
+    VTL_DIR = f"{SIM_DIR}/vtl"
+
+    rule simulate_vtl_glide:
+        input:
+            code=script_code("simulate_vtl_glide.py"),
+        output:
+            trajectory=f"{VTL_DIR}/glides/{{run}}.csv",
+            wav=f"{VTL_DIR}/glides/{{run}}.wav",
+            png=report(f"{VTL_DIR}/glides/{{run}}.png", category="5. Simulation", subcategory="VocalTractLab",
+                       labels={"run": "{run}"}, caption="../report/vtl_glide.rst"),
+        wildcard_constraints:
+            run="|".join(VTL_RUNS),
+        params:
+            vtl=VTL,
+        log:
+            "logs/simulation/vtl_{run}.log",
+        script:
+            "../scripts/simulate_vtl_glide.py"
+
+    rule simulation_vtl:
+        input:
+            trajectories=expand(f"{VTL_DIR}/glides/{{run}}.csv", run=VTL_RUNS),
+            code=script_code("simulation_vtl.py"),
+        output:
+            jumps=f"{VTL_DIR}/jumps.csv",
+            summary=f"{VTL_DIR}/summary.csv",
+        params:
+            vtl=VTL,
+        log:
+            "logs/simulation/vtl_jumps.log",
+        script:
+            "../scripts/simulation_vtl.py"
+# <<< VocalTractLab peer ------------------------------------------------------------------
