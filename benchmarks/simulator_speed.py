@@ -6,7 +6,8 @@ median, fastest and slowest wall (and CPU) time of ``--repeats`` runs of the tim
 step of the tract (Crank–Nicolson in its eigenbasis, as the loop runs it, and the
 tridiagonal solve it replaces) and of the folds (RK4 + flow) alone, and on the last line
 ``real_time_factor=<simulated seconds per median wall second>``. One core, compile
-excluded. Before that, the CPU-time factor (simulated seconds per CPU second), which
+excluded. Before the last line, VocalTractLab's factor on a glide of the same length
+(``vtl_real_time_factor=``; skipped where the optional extra ``peer`` is missing). Before that, the CPU-time factor (simulated seconds per CPU second), which
 is what an undisturbed core gives; on a shared machine the wall time is longer.
 
 What remains per step: the folds (four RK4 stages, each a serial chain of the
@@ -91,7 +92,22 @@ def main() -> None:
         print(f"  {name}: {statistics.median(c) / n * 1e6:.3f} µs/step CPU")
     print(f"CPU-time real-time factor {args.duration / cpu:.1f} (simulated s per CPU s: what one undisturbed core "
           f"would give); fastest run {args.duration / min(walls):.1f}")
+    _print_vtl(sim, args)
     print(f"real_time_factor={args.duration / med:.1f}")
+
+
+def _print_vtl(sim: dict, args) -> None:
+    """VocalTractLab's factor on a glide of the same length (docs/simulator-peer.md), if installed."""
+    from modallock.simulator.peer_vtl import real_time_factor
+
+    try:
+        rtf = real_time_factor(sim["vtl"], "2", 150.0, 450.0, args.duration, args.repeats)
+    except ImportError as exc:
+        print(f"VocalTractLab: not run ({exc})")
+        return
+    print(f"VocalTractLab 2.4 (JD3, triangular glottis, shape 2, commanded F0 150 -> 450 Hz over {args.duration:g} s): "
+          f"median wall {rtf['sound_s'] / rtf['wall']:.3f} s, CPU {rtf['sound_s'] / rtf['cpu']:.3f} s over "
+          f"{args.repeats} runs ({1 / rtf['cpu']:.2f} CPU s per s of sound); vtl_real_time_factor={rtf['wall']:.2f}")
 
 
 @njit

@@ -378,17 +378,27 @@ def run_vtl(run: str, run_cfg: dict, vtl_cfg: dict) -> VtlRun:
 
 
 def real_time_factor(vtl_cfg: dict, tract_shape: str, f_low_hz: float, f_high_hz: float, duration_s: float,
-                     repeats: int = 3) -> tuple[float, list[float]]:
-    """VTL's real-time factor on one rising glide: median over ``repeats`` of seconds of
-    sound per CPU second of synthesis (and the individual factors)."""
+                     repeats: int = 3) -> dict:
+    """VTL's real-time factor on one rising glide of the commanded F0 (synthesis only, one core).
+
+    Returns
+    -------
+    dict
+        ``wall``, ``cpu``: seconds of sound per median wall / CPU second over ``repeats``
+        syntheses; ``walls_s``, ``cpus_s``: the individual times (s); ``sound_s``: the
+        length of the sound (s).
+    """
     with VtlVoice(vtl_cfg["speaker"], vtl_cfg["glottis_model"]) as voice:
         commands = glide_commands(f_low_hz, f_high_hz, duration_s, 0.0, voice.frame_rate_hz)
         commands = commands[commands["phase"] == "rise"]
         tract = np.tile(voice.tract(tract_shape), (len(commands), 1))
         glottis = glottis_frames(commands, voice.glottis(vtl_cfg["glottis_shape"]), voice.glottis_param_names())
-        factors = []
+        walls, cpus = [], []
         for _ in range(repeats):
-            c0 = time.process_time()
+            w0, c0 = time.perf_counter(), time.process_time()
             audio = voice.synthesize(tract, glottis)
-            factors.append(audio.size / voice.sample_rate_hz / (time.process_time() - c0))
-    return float(np.median(factors)), factors
+            walls.append(time.perf_counter() - w0)
+            cpus.append(time.process_time() - c0)
+        sound_s = audio.size / voice.sample_rate_hz
+    return {"wall": sound_s / float(np.median(walls)), "cpu": sound_s / float(np.median(cpus)),
+            "walls_s": walls, "cpus_s": cpus, "sound_s": sound_s}
