@@ -163,6 +163,10 @@ def test_jumps_and_summary_of_a_run_with_known_branches(config):
     # the plateau: from where f0 came within 4 % of F1 (it steps from 299.5 Hz to F1 at a
     # command of 300 Hz) to the end of the lower branch
     assert s["plateau_f_tilde_low_hz"] == pytest.approx(300.0) and s["plateau_f_tilde_high_hz"] == pytest.approx(430.0)
+    assert s["phi_u_hz"] == pytest.approx(130.0)
+    # the fall: f0 = F1 from a command of 399.5 Hz down to F1, then f0 = command, within 4 % of
+    # F1 down to 307.5 Hz (> 307.2 Hz)
+    assert s["phi_d_hz"] == pytest.approx(399.5 - 307.5)
     assert 318.0 <= s["plateau_f0_min_hz"] < s["plateau_f0_max_hz"] <= 322.0
     assert s["plateau_f0_over_f1"] == pytest.approx(1.0, abs=0.005)
     assert s["rise_gap_low_hz"] == pytest.approx(s["plateau_f0_max_hz"]) and s["rise_gap_high_hz"] == pytest.approx(430.5)

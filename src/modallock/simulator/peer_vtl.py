@@ -44,8 +44,8 @@ TRAJECTORY_COLUMNS = ("glide", "run", "vowel", "direction", "feedback", "time_s"
 #: Columns of ``vtl/summary.csv`` (one row per run); see :func:`run_summary`.
 SUMMARY_COLUMNS = ("run", "vowel", "duration_s", "f1_hz", "rise_switch_f_tilde_hz", "fall_switch_f_tilde_hz",
                    "hysteresis_hz", "plateau_f0_min_hz", "plateau_f0_max_hz", "plateau_f0_over_f1",
-                   "plateau_f_tilde_low_hz", "plateau_f_tilde_high_hz", "rise_gap_low_hz", "rise_gap_high_hz",
-                   "subharmonic_s")
+                   "plateau_f_tilde_low_hz", "plateau_f_tilde_high_hz", "phi_u_hz", "phi_d_hz", "rise_gap_low_hz",
+                   "rise_gap_high_hz", "subharmonic_s")
 #: Glottis models of VTL 2.4's speaker files.
 GLOTTIS_MODELS = ("Geometric glottis", "Two-mass model", "Triangular glottis")
 
@@ -286,6 +286,11 @@ def run_summary(traj: pd.DataFrame, jumps: pd.DataFrame, lock_tolerance: float) 
     * the plateau: the frames back from the end of the lower branch with
       ``|f0/F1 − 1| <= lock_tolerance`` -- their f0 range, median f0 over F1 and the
       commands they span;
+    * ``phi_u_hz``, ``phi_d_hz``: the paper's φ read literally, the range of the command
+      over which f0 stays locked (within ``lock_tolerance`` of F1): the plateau's span on
+      the rise; on the fall the span of the frames from the first one within the
+      tolerance after the end of the upper branch (f0 may slide through the gap first)
+      for as long as f0 stays within it;
     * ``rise_gap_*``: the widest interval of f0 between F1·(1 − lock_tolerance) and the
       first frame above ``split`` that no frame up to that one visits;
     * ``subharmonic_s``: the time on frames flagged subharmonic, both glides.
@@ -320,7 +325,7 @@ def run_summary(traj: pd.DataFrame, jumps: pd.DataFrame, lock_tolerance: float) 
             on = f[lo:end + 1]
             row.update(plateau_f0_min_hz=float(on.min()), plateau_f0_max_hz=float(on.max()),
                        plateau_f0_over_f1=float(np.median(on) / f1), plateau_f_tilde_low_hz=float(ft[lo]),
-                       plateau_f_tilde_high_hz=float(ft[end]))
+                       plateau_f_tilde_high_hz=float(ft[end]), phi_u_hz=float(ft[end] - ft[lo]))
         seen = f[:up[0] + 1]
         band = np.sort(seen[seen >= f1 * (1 - lock_tolerance)])
         if len(band) > 1:
@@ -329,6 +334,13 @@ def run_summary(traj: pd.DataFrame, jumps: pd.DataFrame, lock_tolerance: float) 
     upper_fall = np.flatnonzero((f > split) & falling)
     if len(upper_fall) and upper_fall[-1] < len(f) - 1:
         row["fall_switch_f_tilde_hz"] = float(ft[upper_fall[-1]])
+        near = np.abs(f / f1 - 1.0) <= lock_tolerance
+        arrive = np.flatnonzero(near[upper_fall[-1] + 1:])
+        if len(arrive):  # f0 slides through the gap in some frames, then stays near F1
+            first = hi = upper_fall[-1] + 1 + int(arrive[0])
+            while hi < len(f) - 1 and near[hi + 1]:
+                hi += 1
+            row["phi_d_hz"] = float(ft[first] - ft[hi])
     row["hysteresis_hz"] = row["rise_switch_f_tilde_hz"] - row["fall_switch_f_tilde_hz"]
     return row
 
