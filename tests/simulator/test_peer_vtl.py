@@ -46,6 +46,23 @@ def test_select_glottis_model_names_the_models_it_has():
         pv.select_glottis_model(SPEAKER, "Triangle", "JD3.speaker")
 
 
+def test_bad_runs_are_refused_naming_the_key_and_the_choices():
+    xml = SPEAKER.replace("<glottis_models>", '<shape name="a">\n</shape>\n<shape name="2">\n</shape>\n'
+                          "<glottis_models>").replace(
+        '<glottis_model type="Triangular glottis" selected="0">',
+        '<glottis_model type="Triangular glottis" selected="0">\n<shape name="modal">\n</shape>')
+    assert pv.speaker_shapes(xml, "Triangular glottis") == (["a", "2"], ["modal"])
+    cfg = {"speaker": "JD3", "glottis_model": "Triangular glottis", "glottis_shape": "modal"}
+    run = {"tract_shape": "2", "f_low_hz": 150.0, "f_high_hz": 450.0, "duration_s": 2.5}
+    pv.check_run("r", run, cfg, xml)
+    with pytest.raises(ValueError, match=r"simulator\.vtl\.runs\.r\.tract_shape: .* no tract shape 'i'; it has a, 2"):
+        pv.check_run("r", {**run, "tract_shape": "i"}, cfg, xml)
+    with pytest.raises(ValueError, match=r"simulator\.vtl\.glottis_shape: .* no shape 'pressed'; it has modal"):
+        pv.check_run("r", run, {**cfg, "glottis_shape": "pressed"}, xml)
+    with pytest.raises(ValueError, match=r"simulator\.vtl\.runs\.r: f_high_hz \(150\.0\) must be above"):
+        pv.check_run("r", {**run, "f_high_hz": 150.0}, cfg, xml)
+
+
 def test_first_peak_is_the_lowest_resonance_to_a_fraction_of_a_bin():
     fs, n = 44100.0, 16384
     f = np.arange(n) * fs / n
@@ -148,7 +165,7 @@ def test_jumps_and_summary_of_a_run_with_known_branches(config):
     cfg = config["simulator"]["vtl"]
     rows = pv.jump_rows(traj, cfg["jumps"])
     jumps = pv.jumps_table(rows)
-    assert list(jumps.columns) == [*JUMP_COLUMNS, "source"] and (jumps["source"] == "vtl").all()
+    assert list(jumps.columns) == [*JUMP_COLUMNS, *(() if "source" in JUMP_COLUMNS else ("source",))] and (jumps["source"] == "vtl").all()
     rise, fall = jumps.set_index("direction").loc["rise"], jumps.set_index("direction").loc["fall"]
     assert rise["n_jumps"] == 1 and rise["jump_from_hz"] == pytest.approx(320, abs=2.5)
     assert rise["jump_to_hz"] == pytest.approx(432, abs=3)
@@ -225,6 +242,18 @@ def test_vtl_speaker_has_the_triangular_glottis_and_the_issues_f1(config):
     assert f1["2"] == pytest.approx(318.0, abs=1.5) and f1["a"] == pytest.approx(668.0, abs=1.5)
     vtl, _ = pv.vtl_api()
     assert vtl.get_constants()["n_glottis_params"] == 11  # the default speaker again after the block
+
+
+@needs_vtl
+def test_the_shipped_speaker_has_the_configured_shapes(config):
+    cfg = config["simulator"]["vtl"]
+    text = pv.speaker_path(cfg["speaker"]).read_text()
+    tract, glottis = pv.speaker_shapes(text, cfg["glottis_model"])
+    assert {"2", "a"} <= set(tract) and "modal" in glottis
+    for run, run_cfg in cfg["runs"].items():
+        pv.check_run(run, run_cfg, cfg, text)
+    with pytest.raises(FileNotFoundError, match="simulator.vtl.speaker: 'XY9' is neither"):
+        pv.speaker_path("XY9")
 
 
 @needs_vtl

@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from modallock.simulator.jumps import JUMP_COLUMNS
-from modallock.simulator.peer_vtl import SUMMARY_COLUMNS, TRAJECTORY_COLUMNS
+from modallock.simulator.peer_vtl import SUMMARY_COLUMNS, TRAJECTORY_COLUMNS, VTL_JUMP_COLUMNS
 
 pytestmark = [
     pytest.mark.workflow,
@@ -38,7 +38,8 @@ def test_simulation_vtl_writes_jumps_in_the_simulators_columns(workflow_copy):
     workflow_copy.run("simulation_vtl")
     out = workflow_copy.root / "results" / "simulation" / "vtl"
     jumps = pd.read_csv(out / "jumps.csv", dtype={"vowel": str}).set_index("glide")
-    assert list(jumps.reset_index().columns) == [*JUMP_COLUMNS, "source"]
+    assert list(jumps.reset_index().columns) == list(VTL_JUMP_COLUMNS)
+    assert set(VTL_JUMP_COLUMNS) == {*JUMP_COLUMNS, "source"}
     assert (jumps["source"] == "vtl").all() and sorted(jumps.index) == ["short2_fall", "short2_rise",
                                                                        "shorta_fall", "shorta_rise"]
     assert jumps.loc["short2_rise", "f1_hz"] == pytest.approx(318.0, abs=1.5)

@@ -46,6 +46,9 @@ SUMMARY_COLUMNS = ("run", "vowel", "duration_s", "f1_hz", "rise_switch_f_tilde_h
                    "hysteresis_hz", "plateau_f0_min_hz", "plateau_f0_max_hz", "plateau_f0_over_f1",
                    "plateau_f_tilde_low_hz", "plateau_f_tilde_high_hz", "phi_u_hz", "phi_d_hz", "rise_gap_low_hz",
                    "rise_gap_high_hz", "subharmonic_s")
+#: Columns of ``vtl/jumps.csv``: those of ``jumps.csv`` and ``source`` (once, should
+#: ``jumps.csv`` itself gain it).
+VTL_JUMP_COLUMNS = (*JUMP_COLUMNS, *(() if "source" in JUMP_COLUMNS else ("source",)))
 #: Glottis models of VTL 2.4's speaker files.
 GLOTTIS_MODELS = ("Geometric glottis", "Two-mass model", "Triangular glottis")
 
@@ -94,6 +97,29 @@ def speaker_path(speaker: str) -> Path:
         raise FileNotFoundError(f"simulator.vtl.speaker: {speaker!r} is neither a .speaker file nor a speaker "
                                 f"shipped with VocalTractLab ({shipped.parent}); give a path to a .speaker file")
     return shipped
+
+
+def speaker_shapes(speaker_xml: str, glottis_model: str) -> tuple[list[str], list[str]]:
+    """Names of the tract shapes and of ``glottis_model``'s shapes in a speaker file's text."""
+    tract_part, _, glottis_part = speaker_xml.partition("<glottis_models>")
+    names = re.compile(r'<shape\s+name="([^"]+)"')
+    model = re.search(r'<glottis_model\s+type="' + re.escape(glottis_model) + r'".*?</glottis_model>', glottis_part,
+                      re.S)
+    return names.findall(tract_part), names.findall(model.group(0)) if model else []
+
+
+def check_run(run: str, run_cfg: dict, vtl_cfg: dict, speaker_xml: str) -> None:
+    """Raise ValueError naming the config key if a run's shapes or range do not fit the speaker."""
+    tract_shapes, glottis_shapes = speaker_shapes(speaker_xml, vtl_cfg["glottis_model"])
+    if str(run_cfg["tract_shape"]) not in tract_shapes:
+        raise ValueError(f"simulator.vtl.runs.{run}.tract_shape: the speaker {vtl_cfg['speaker']} has no tract "
+                         f"shape {run_cfg['tract_shape']!r}; it has {', '.join(tract_shapes)}")
+    if vtl_cfg["glottis_shape"] not in glottis_shapes:
+        raise ValueError(f"simulator.vtl.glottis_shape: the {vtl_cfg['glottis_model']!r} of {vtl_cfg['speaker']} "
+                         f"has no shape {vtl_cfg['glottis_shape']!r}; it has {', '.join(glottis_shapes)}")
+    if not run_cfg["f_high_hz"] > run_cfg["f_low_hz"]:
+        raise ValueError(f"simulator.vtl.runs.{run}: f_high_hz ({run_cfg['f_high_hz']}) must be above f_low_hz "
+                         f"({run_cfg['f_low_hz']}); a run rises from f_low_hz to f_high_hz and falls back")
 
 
 @dataclass
@@ -268,7 +294,7 @@ def jump_rows(traj: pd.DataFrame, jumps_cfg: dict) -> list[dict]:
 
 def jumps_table(rows: list[dict]) -> pd.DataFrame:
     """``vtl/jumps.csv``: the columns of ``jumps.csv`` and ``source``."""
-    return pd.DataFrame(rows, columns=[*JUMP_COLUMNS, "source"])
+    return pd.DataFrame(rows, columns=list(VTL_JUMP_COLUMNS))
 
 
 def run_summary(traj: pd.DataFrame, jumps: pd.DataFrame, lock_tolerance: float) -> dict:
@@ -374,6 +400,7 @@ def run_vtl(run: str, run_cfg: dict, vtl_cfg: dict) -> VtlRun:
     vtl_cfg : dict
         ``config['simulator']['vtl']``.
     """
+    check_run(run, run_cfg, vtl_cfg, speaker_path(vtl_cfg["speaker"]).read_text())
     with VtlVoice(vtl_cfg["speaker"], vtl_cfg["glottis_model"]) as voice:
         commands = glide_commands(run_cfg["f_low_hz"], run_cfg["f_high_hz"], run_cfg["duration_s"],
                                   vtl_cfg["settle_s"], voice.frame_rate_hz)
