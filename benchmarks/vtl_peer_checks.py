@@ -30,7 +30,11 @@ def main() -> None:
         print(f"{run} (shape {s['vowel']}, F1 = {s['f1_hz']:.1f} Hz, {s['duration_s']:g} s each way):")
         rise = t[t["direction"] == "rise"]
         held = rise[(rise["f_tilde_hz"] >= 410) & (rise["f_tilde_hz"] <= 435)]["f0_hz"]
-        print(f"  rise, f0 at commanded 410-435 Hz: {held.min():.1f}-{held.max():.1f} Hz")
+        if len(held):
+            print(f"  rise, f0 at commanded 410-435 Hz: {held.min():.1f}-{held.max():.1f} Hz")
+        top = rise.iloc[-5:]
+        print(f"  top of the command ({top['f_tilde_hz'].iloc[-1]:.1f} Hz = {top['f_tilde_hz'].iloc[-1] / s['f1_hz']:.3f} "
+              f"F1): f0 {top['f0_hz'].median():.1f} Hz = {top['f0_hz'].median() / s['f1_hz']:.3f} F1 (last 25 ms)")
         for direction, g in t.groupby("direction", sort=False):
             band = g[(g["f0_hz"] > 333) & (g["f0_hz"] < 370)]
             where = (f" (commanded {band['f_tilde_hz'].min():.1f}-{band['f_tilde_hz'].max():.1f} Hz)"

@@ -582,14 +582,17 @@ simulator:
     # Constant command before each run (s, project choice, as simulator.settle_s): the
     # oscillation settles at f_low_hz before the glide starts.
     settle_s: 0.3
-    # The glide protocol of the issue: commanded F0 f_low -> f_high -> f_low (Hz), linear
-    # in time, duration_s each way (s); JD3's shape "2" ([ø], F1 = 318 Hz from VTL's
-    # transfer function), the same at half speed, and shape "a" (F1 = 668 Hz, above the
-    # whole glide) as the control.
+    # The glide protocol of the issue's VTL measurement: commanded F0 f_low -> f_high ->
+    # f_low (Hz), linear in time, duration_s each way (s); JD3's shape "2" ([ø], F1 = 318 Hz
+    # from VTL's transfer function), the same at half speed, and shape "a" (F1 = 668 Hz,
+    # above the whole glide) as the control. shape2_paper: the simulator's [ø:] glides
+    # ("f0–F1 crossover", 350 <-> 810 Hz over F1 = 647 Hz, 2 s) scaled to this F1
+    # (0.541 F1 <-> 1.252 F1).
     runs:
       shape2: {tract_shape: "2", f_low_hz: 150.0, f_high_hz: 450.0, duration_s: 2.5}
       shape2_slow: {tract_shape: "2", f_low_hz: 150.0, f_high_hz: 450.0, duration_s: 5.0}
       shapea: {tract_shape: "a", f_low_hz: 150.0, f_high_hz: 450.0, duration_s: 2.5}
+      shape2_paper: {tract_shape: "2", f_low_hz: 171.7, f_high_hz: 397.5, duration_s: 2.0}
     # F1 = the lowest peak of VTL's volume-velocity transfer function in this range (Hz),
     # from this many spectrum samples (2.7 Hz bins at 44.1 kHz; VTL's maximum is 16384).
     f1_search_hz: [100.0, 1500.0]
