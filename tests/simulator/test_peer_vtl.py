@@ -103,7 +103,7 @@ def test_glide_commands_go_up_and_back_down_linearly():
 
 
 def _harmonic_sound(t, f0, sub_mask, fs):
-    """Five harmonics of f0(t); where ``sub_mask`` every other cycle is louder (period doubling)."""
+    """Five harmonics of f0(t); where ``sub_mask``, a component at f0/2 as well (period doubling)."""
     phase = 2 * np.pi * np.cumsum(f0) / fs
     x = sum(np.sin(k * phase) / k for k in range(1, 6))
     # a component at f0/2 makes the period two cycles long
