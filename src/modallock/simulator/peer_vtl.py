@@ -1,4 +1,7 @@
-"""VocalTractLab as an independent peer of the simulator (pure functions).
+"""VocalTractLab as an independent peer of the simulator.
+
+The functions are pure but for :class:`VtlVoice`, which holds VTL's one global state (the
+loaded speaker) for the length of a ``with`` block: the system edge.
 
 VocalTractLab 2.4 (P. Birkholz, vocaltractlab.de; its C API through the PyPI wrapper
 ``vocaltractlab-cython``) synthesises speech from a self-oscillating glottis model
@@ -49,8 +52,6 @@ SUMMARY_COLUMNS = ("run", "vowel", "duration_s", "f1_hz", "rise_switch_f_tilde_h
 #: Columns of ``vtl/jumps.csv``: those of ``jumps.csv`` and ``source`` (once, should
 #: ``jumps.csv`` itself gain it).
 VTL_JUMP_COLUMNS = (*JUMP_COLUMNS, *(() if "source" in JUMP_COLUMNS else ("source",)))
-#: Glottis models of VTL 2.4's speaker files.
-GLOTTIS_MODELS = ("Geometric glottis", "Two-mass model", "Triangular glottis")
 
 PEER_MISSING = ("VocalTractLab is not installed: the peer runs need the optional extra "
                 "(python3 -m pip install -e '.[peer]', which installs vocaltractlab-cython)")
