@@ -67,4 +67,5 @@ def test_out_of_range_config_stops_the_workflow_naming_the_key(workflow_copy):
     proc = wf.run("-n", check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
-    assert "-1 is less than the minimum of 0" in out and "['glide']['constant_part_s']" in out
+    # the key as it is written in config.yaml (modallock.config.check_config at workflow start)
+    assert "stimuli.glide.constant_part_s: -1 is less than the minimum of 0" in out
