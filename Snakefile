@@ -10,6 +10,8 @@ min_version("9.0")
 
 
 configfile: "config/config.yaml"
+
+
 check_config_files(workflow.configfiles)
 check_config(config, f"{workflow.basedir}/config/schema.yaml")
 
@@ -24,6 +26,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/stats.smk"
 include: "workflow/rules/simulation.smk"
 include: "workflow/rules/report.smk"
+
 
 # On a cluster these run in the main Snakemake process, not as Slurm jobs: each takes about a
 # second (aggregates, tables, provenance, jumps, predicted DR, stimuli figures, session

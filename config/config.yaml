@@ -606,7 +606,7 @@ simulator:
     jump_context_s: 0.02
     leave_tolerance: 0.04
     # Sustained: the opening's amplitude in every window of this length stays above
-    # this fraction of the controller's target (the issue's acceptance criterion).
+    # this fraction of the controller's target (the project's acceptance criterion).
     sustain_window_s: 0.1
     sustain_fraction: 0.5
   # "f0–F1 crossover" (2 s, 350 <-> 810 Hz, f̃0 linear in time, with and without
@@ -726,7 +726,7 @@ simulator:
     # Constant command before each run (s, project choice, as simulator.settle_s): the
     # oscillation settles at f_low_hz before the glide starts.
     settle_s: 0.3
-    # The glide protocol of the issue's VTL measurement: commanded F0 f_low -> f_high ->
+    # The glide protocol of the project's reference VTL measurement (docs/simulator-peer.md): commanded F0 f_low -> f_high ->
     # f_low (Hz), linear in time, duration_s each way (s); JD3's shape "2" ([ø], F1 = 318 Hz
     # from VTL's transfer function), the same at half speed, and shape "a" (F1 = 668 Hz,
     # above the whole glide) as the control. shape2_paper: the simulator's [ø:] glides

@@ -41,7 +41,7 @@ sys.path.insert(0, str(PROJECT / "src"))
 from modallock.reproduce import differing_outputs, output_files  # noqa: E402
 
 WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src")
-#: the bound of the issue: the Slurm run within this factor of the local run's wall time
+#: the project's bound: the Slurm run within this factor of the local run's wall time
 MAX_RATIO = 2.0
 
 

@@ -1,10 +1,10 @@
-"""VocalTractLab's glides against the figures of the issue (docs/simulator-peer.md).
+"""VocalTractLab's glides against the reference measurement (docs/simulator-peer.md).
 
 Reads results/simulation/vtl/ (``snakemake --cores 2 simulation_vtl``) and prints, per run,
-the measured value beside each figure the issue gives for VTL: f0 on the rise at
-commanded 410-435 Hz (issue: 322-328 Hz), frames in 333-370 Hz (issue: none), the ends
-of the branches and the hysteresis (issue: rise to ~435 Hz, fall to ~405 Hz, ~40 Hz), the
-jumps (issue: about +115 Hz to ~440 Hz, about -80 Hz to ~319 Hz), the largest change of
+the measured value beside each figure of the reference measurement of VTL: f0 on the rise at
+commanded 410-435 Hz (reference: 322-328 Hz), frames in 333-370 Hz (reference: none), the ends
+of the branches and the hysteresis (reference: rise to ~435 Hz, fall to ~405 Hz, ~40 Hz), the
+jumps (reference: about +115 Hz to ~440 Hz, about -80 Hz to ~319 Hz), the largest change of
 f0 within 50 ms, and for shape "a" the largest relative departure from the command.
 
     python benchmarks/vtl_peer_checks.py

@@ -231,7 +231,7 @@ def test_missing_vtl_says_how_to_install_it(monkeypatch):
 
 
 @needs_vtl
-def test_vtl_speaker_has_the_triangular_glottis_and_the_issues_f1(config):
+def test_vtl_speaker_has_the_triangular_glottis_and_the_reference_f1(config):
     cfg = config["simulator"]["vtl"]
     with pv.VtlVoice(cfg["speaker"], cfg["glottis_model"]) as voice:
         # the triangular glottis's six control parameters (the geometric glottis has 11)

@@ -1,4 +1,4 @@
-"""The coupled model: time-step convergence, instability errors, and the issue's glide acceptance.
+"""The coupled model: time-step convergence, instability errors, and the project's glide acceptance checks.
 
 The acceptance tests run the paper's 2 s glides over the [ø:] stand-in with the project
 config (a few seconds of CPU): with feedback the rising glide jumps and locks at F1,

@@ -146,8 +146,7 @@ def parsed_rules(tmp_path_factory):
 
 # Scripts of the analysis and simulation stages, renamed after their rules in those stages'
 # own reshaping: empty this set when it is merged.
-NOT_YET_RENAMED = {"glide_figure", "analysis_aggregate", "simulation_calibrate", "simulation_jumps",
-                   "simulation_predicted_dr"}
+NOT_YET_RENAMED: set[str] = set()
 
 
 def test_every_script_is_named_after_its_rule(parsed_rules):
@@ -182,7 +181,7 @@ def test_editing_any_module_reruns_exactly_the_rules_whose_scripts_import_it(par
         used |= rerun and {module}
     # every module is run by some rule, but the parse-time helpers and the acceptance
     # measures that only perf/ and the tests run
-    not_run_by_rules = {SRC / "modallock" / name for name in ("codeinputs.py", "sheets.py", "config.py", "locks.py",
+    not_run_by_rules = {SRC / "modallock" / name for name in ("codeinputs.py", "sheets.py", "config.py", "locks.py", "cluster.py", "reproduce.py",
                                                              "analysis/accuracy.py", "simulator/acceptance.py")}
     unused = set(MODULES) - used - not_run_by_rules
     assert not unused, f"modules no rule's script imports: {sorted(str(m.relative_to(SRC)) for m in unused)}"

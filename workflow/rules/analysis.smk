@@ -23,7 +23,7 @@ for _note in layout_notes(RECORDINGS_DIR):
     logger.warning(_note)
 ANALYSIS_SUBJECTS = merge_subjects(
     RECORDED_SUBJECTS,
-    SYNTHETIC_SUBJECTS if "synthetic" in STAGES else [],
+    SYNTHETIC_SUBJECTS,
     RECORDINGS_DIR,
     SYNTHETIC_RECORDINGS_DIR,
 )
@@ -38,29 +38,35 @@ FOLDER = {s: str(Path(RECORDINGS_DIR, s)) for s in RECORDED_SUBJECTS}
 FOLDER.update({s: str(Path(SYNTHETIC_RECORDINGS_DIR, s)) for s in ANALYSIS_SUBJECTS if s not in FOLDER})
 # Every file a real subject's analysis reads (the synthetic ones are made by a rule).
 RECORDING_FILES = {s: recording_inputs(FOLDER[s]) for s in RECORDED_SUBJECTS}
-RECORDING_FILES.update({s: [f"{FOLDER[s]}/trials.csv", f"{FOLDER[s]}/session.wav"]
-                        for s in ANALYSIS_SUBJECTS if s not in RECORDING_FILES})
+RECORDING_FILES.update(
+    {s: [f"{FOLDER[s]}/trials.csv", f"{FOLDER[s]}/session.wav"] for s in ANALYSIS_SUBJECTS if s not in RECORDING_FILES}
+)
 
 
 rule align_recording:
     input:
         recording=lambda w: RECORDING_FILES[w.subject],
-        playback=lambda w: ([f"stimuli/sessions/{w.subject}.wav"] if w.subject in PLAYBACK_SUBJECTS
-                            and config["recordings"]["sync_channel"] is not None else []),
+        playback=lambda w: (
+            [f"stimuli/sessions/{w.subject}.wav"]
+            if w.subject in PLAYBACK_SUBJECTS and config["recordings"]["sync_channel"] is not None
+            else []
+        ),
         code=script_code("align_recording.py"),
     output:
         estimates="results/alignment/{subject}.csv",
         trials="results/alignment/{subject}_trials.csv",
+    log:
+        "logs/analysis/align_{subject}.log",
     wildcard_constraints:
         subject=RECORDED_SUBJECT_RE,
+    conda:
+        CONDA_ENV
     params:
         folder=lambda w: FOLDER[w.subject],
         content=lambda w: content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE),
         recordings=config["recordings"],
         stimuli=config["stimuli"],
         analysis=ANALYSIS_CONFIG,
-    log:
-        "logs/analysis/align_{subject}.log",
     script:
         "../scripts/align_recording.py"
 
@@ -68,8 +74,9 @@ rule align_recording:
 rule analyse_subject:
     input:
         recording=lambda w: RECORDING_FILES[w.subject],
-        aligned=lambda w: ([f"results/alignment/{w.subject}_trials.csv"] if ALIGN and w.subject in RECORDED_SUBJECTS
-                           else []),
+        aligned=lambda w: (
+            [f"results/alignment/{w.subject}_trials.csv"] if ALIGN and w.subject in RECORDED_SUBJECTS else []
+        ),
         code=script_code("analyse_subject.py"),
     output:
         f0="results/f0/{subject}.csv",
@@ -77,21 +84,25 @@ rule analyse_subject:
         diagnostics="results/glides/diagnostics/{subject}.csv",
         subject="results/subjects/{subject}.csv",
         textgrid="results/textgrids/{subject}.TextGrid",
+    log:
+        "logs/analysis/analyse_{subject}.log",
+    benchmark:
+        "benchmarks/analyse_subject/{subject}.tsv"
     wildcard_constraints:
         subject=ANALYSIS_SUBJECT_RE,
+    conda:
+        CONDA_ENV
     params:
         folder=lambda w: FOLDER[w.subject],
         source=lambda w: "real" if w.subject in RECORDED_SUBJECTS else "synthetic",
         # the content of every file read: a replaced recording reruns, whatever its time stamp
-        content=lambda w: (content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE)
-                           if w.subject in RECORDED_SUBJECTS else {}),
+        content=lambda w: (
+            content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE) if w.subject in RECORDED_SUBJECTS else {}
+        ),
         # the alignment's settings reach this job through its aligned schedule (input)
         recordings={k: v for k, v in config["recordings"].items() if k not in ("align", "sync_channel", "alignment")},
         stimuli=config["stimuli"],
         analysis=ANALYSIS_CONFIG,
-    benchmark: "benchmarks/analyse_subject/{subject}.tsv"
-    log:
-        "logs/analysis/analyse_{subject}.log",
     script:
         "../scripts/analyse_subject.py"
 
@@ -102,15 +113,21 @@ rule glide_figure:
         glides="results/glides/{subject}.csv",
         code=script_code("glide_figure.py"),
     output:
-        report("results/figures/glides/{subject}.png", category=REPORT["subjects"], subcategory="{subject}",
-               caption="../report/subject_glides.rst"),
+        report(
+            "results/figures/glides/{subject}.png",
+            category=REPORT["subjects"],
+            subcategory="{subject}",
+            caption="../report/subject_glides.rst",
+        ),
+    log:
+        "logs/analysis/figure_{subject}.log",
     wildcard_constraints:
         subject=ANALYSIS_SUBJECT_RE,
+    conda:
+        CONDA_ENV
     params:
         stimuli=config["stimuli"],
         analysis=config["analysis"],
-    log:
-        "logs/analysis/figure_{subject}.log",
     script:
         "../scripts/glide_figure.py"
 
@@ -123,15 +140,25 @@ rule analysis_aggregate:
         code=script_code("analysis_aggregate.py"),
     output:
         glides="results/glides/all.csv",
-        subjects=report("results/subjects.csv", category=REPORT["subjects"], subcategory="all subjects",
-                        caption="../report/subjects.rst"),
-        summary=report("results/glides/summary.csv", category=REPORT["subjects"], subcategory="all subjects",
-                       caption="../report/glide_summary.rst"),
+        subjects=report(
+            "results/subjects.csv",
+            category=REPORT["subjects"],
+            subcategory="all subjects",
+            caption="../report/subjects.rst",
+        ),
+        summary=report(
+            "results/glides/summary.csv",
+            category=REPORT["subjects"],
+            subcategory="all subjects",
+            caption="../report/glide_summary.rst",
+        ),
+    log:
+        "logs/analysis/aggregate.log",
+    conda:
+        CONDA_ENV
     params:
         # the sheet's content: an edit reruns this job (and the statistics), whatever its time stamp
         exclusions=lambda w: content_digest([config["exclusions_sheet"]]),
-    log:
-        "logs/analysis/aggregate.log",
     script:
         "../scripts/analysis_aggregate.py"
 
@@ -146,7 +173,7 @@ ALL_TARGETS.extend(ANALYSIS_TARGETS)
 
 
 rule stage_analysis:
-    # `snakemake --cores 2 stage_analysis` makes (or updates) this stage only.
-    localrule: True
     input:
         ANALYSIS_TARGETS,
+    # `snakemake --cores 2 stage_analysis` makes (or updates) this stage only.
+    localrule: True

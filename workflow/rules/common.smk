@@ -15,16 +15,16 @@ from modallock.sheets import read_subjects
 # Only the main process decides: a cluster job parses the workflow too, on a node that
 # cannot see the main run's process.
 if workflow.is_main_process and clear_stale_locks():
-    logger.warning("removed the lock left by an interrupted run (no other Snakemake process works in this "
-                   "directory); its unfinished jobs are run again")
+    logger.warning(
+        "removed the lock left by an interrupted run (no other Snakemake process works in this "
+        "directory); its unfinished jobs are run again"
+    )
 
 # Jobs run in parallel, one per core: each job's numpy/scipy should use one thread (idle
 # BLAS worker threads otherwise spin and take CPU from the job beside them).
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-# The stages, in the order the Snakefile includes their rule files (every one is always there).
-STAGES = ("stimuli", "synthetic", "analysis", "stats", "simulation", "report")
 
 # The report's categories (`snakemake --report`), one per stage; every rule file names
 # its category through this table, so the report's sections are defined once.
@@ -87,9 +87,11 @@ onstart:
         from modallock.cluster import account_error, invalid_accounts, user_slurm_accounts
 
         # the accounts the jobs of this run will be submitted with (resources evaluated per job)
-        _requested = {job.rule.name: str(job.resources.get("slurm_account"))
-                      for job in workflow.dag.needrun_jobs()
-                      if not job.is_local and job.resources.get("slurm_account")}
+        _requested = {
+            job.rule.name: str(job.resources.get("slurm_account"))
+            for job in workflow.dag.needrun_jobs()
+            if not job.is_local and job.resources.get("slurm_account")
+        }
         _valid = user_slurm_accounts() if _requested else None
         if _valid is not None and invalid_accounts(_requested, _valid):
             raise WorkflowError(account_error(invalid_accounts(_requested, _valid), _valid))

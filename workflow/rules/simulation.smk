@@ -14,17 +14,21 @@ SIM_SOURCE_OF = {v: s for s, v in SIM_VDIRS.items()}
 # The variant whose predictions make predicted_dr.csv (the interactive one when it runs).
 PREDICTING = "interactive" if "interactive" in SIM_SOURCES else SIM_SOURCES[0]
 
+
 wildcard_constraints:
     vdir="|".join(SIM_VDIRS.values()),
 
 
-def sim_glide_files(ext):
-    return [f"results/{v}/glides/{g}{ext}" for v in SIM_VDIRS.values() for g in SIM_GLIDES]
+# The glide files of every variant, by file ending.
+SIM_GLIDE_FILES = {
+    ext: [f"results/{v}/glides/{g}{ext}" for v in SIM_VDIRS.values() for g in SIM_GLIDES]
+    for ext in (".wav", ".csv", ".png", "_physics.csv")
+}
 
 
 ALL_TARGETS.extend(
     [f"{SIM_DIR}/jumps.csv", f"{SIM_DIR}/physics.csv", f"{SIM_DIR}/predicted_dr.csv"]
-    + [f for ext in (".wav", ".csv", ".png") for f in sim_glide_files(ext)]
+    + [f for ext in (".wav", ".csv", ".png") for f in SIM_GLIDE_FILES[ext]]
 )
 
 
@@ -33,10 +37,12 @@ rule simulation_calibrate:
         code=script_code("simulation_calibrate.py"),
     output:
         table=f"{SIM_DIR}/calibration.csv",
-    params:
-        sim=SIM,
     log:
         "logs/simulation/calibrate.log",
+    conda:
+        CONDA_ENV
+    params:
+        sim=SIM,
     script:
         "../scripts/simulation_calibrate.py"
 
@@ -51,17 +57,24 @@ rule simulate_glide:
         trajectory="results/{vdir}/glides/{glide}.csv",
         signals="results/{vdir}/glides/{glide}_signals.npz",
         physics="results/{vdir}/glides/{glide}_physics.csv",
-        png=report("results/{vdir}/glides/{glide}.png", category="5. Simulation", subcategory="glides",
-                   labels={"glide": "{glide}", "variant": "{vdir}"}, caption="../report/simulated_glide.rst"),
+        png=report(
+            "results/{vdir}/glides/{glide}.png",
+            category=REPORT["simulation"],
+            subcategory="glides",
+            labels={"glide": "{glide}", "variant": "{vdir}"},
+            caption="../report/simulated_glide.rst",
+        ),
+    log:
+        "logs/{vdir}/glide_{glide}.log",
+    benchmark:
+        "benchmarks/simulate_glide/{vdir}/{glide}.tsv"
     wildcard_constraints:
         glide="|".join(SIM_GLIDES),
+    conda:
+        CONDA_ENV
     params:
         sim=SIM,
         source=lambda w: SIM_SOURCE_OF[w.vdir],
-    benchmark:
-        "benchmarks/simulate_glide/{vdir}/{glide}.tsv"
-    log:
-        "logs/{vdir}/glide_{glide}.log",
     script:
         "../scripts/simulate_glide.py"
 
@@ -74,59 +87,68 @@ rule simulate_predicted:
         trajectory="results/{vdir}/predicted/{vowel}.csv",
         physics="results/{vdir}/predicted/{vowel}_physics.csv",
         figures=directory("results/{vdir}/predicted/{vowel}_figures"),
+    log:
+        "logs/{vdir}/predicted_{vowel}.log",
+    benchmark:
+        "benchmarks/simulate_predicted/{vdir}/{vowel}.tsv"
     wildcard_constraints:
         vowel="|".join(SIM["predicted_vowels"]),
+    conda:
+        CONDA_ENV
     params:
         sim=SIM,
         stimuli=config["stimuli"],
         source=lambda w: SIM_SOURCE_OF[w.vdir],
-    benchmark:
-        "benchmarks/simulate_predicted/{vdir}/{vowel}.tsv"
-    log:
-        "logs/{vdir}/predicted_{vowel}.log",
     script:
         "../scripts/simulate_predicted.py"
 
 
 rule simulation_jumps:
     input:
-        trajectories=sim_glide_files(".csv"),
+        trajectories=SIM_GLIDE_FILES[".csv"],
         code=script_code("simulation_jumps.py"),
     output:
-        table=report(f"{SIM_DIR}/jumps.csv", category="5. Simulation", caption="../report/jumps.rst"),
-    params:
-        sim=SIM,
+        table=report(f"{SIM_DIR}/jumps.csv", category=REPORT["simulation"], caption="../report/jumps.rst"),
     log:
         "logs/simulation/jumps.log",
+    conda:
+        CONDA_ENV
+    params:
+        sim=SIM,
     script:
         "../scripts/simulation_jumps.py"
 
 
 rule simulation_physics:
     input:
-        rows=sim_glide_files("_physics.csv")
+        rows=SIM_GLIDE_FILES["_physics.csv"]
         + [f"results/{v}/predicted/{w}_physics.csv" for v in SIM_VDIRS.values() for w in SIM["predicted_vowels"]],
         code=script_code("simulation_physics.py"),
     output:
-        table=report(f"{SIM_DIR}/physics.csv", category="5. Simulation", caption="../report/physics.rst"),
+        table=report(f"{SIM_DIR}/physics.csv", category=REPORT["simulation"], caption="../report/physics.rst"),
     log:
         "logs/simulation/physics.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/simulation_physics.py"
 
 
 rule simulation_predicted_dr:
     input:
-        trajectories=expand("results/{vdir}/predicted/{vowel}.csv", vdir=SIM_VDIRS[PREDICTING],
-                            vowel=SIM["predicted_vowels"]),
+        trajectories=expand(
+            "results/{vdir}/predicted/{vowel}.csv", vdir=SIM_VDIRS[PREDICTING], vowel=SIM["predicted_vowels"]
+        ),
         code=script_code("simulation_predicted_dr.py"),
     output:
         table=f"{SIM_DIR}/predicted_dr.csv",
+    log:
+        "logs/simulation/predicted_dr.log",
+    conda:
+        CONDA_ENV
     params:
         f_low_hz=config["stimuli"]["glide"]["f_low_hz"],
         dr=config["analysis"]["dr"],
-    log:
-        "logs/simulation/predicted_dr.log",
     script:
         "../scripts/simulation_predicted_dr.py"
 
@@ -137,16 +159,19 @@ SIM_JUMPS_TABLES = [f"{SIM_DIR}/jumps.csv"]
 if SIM.get("vtl", {}).get("in_comparison", False):
     SIM_JUMPS_TABLES.append(f"{SIM_DIR}/vtl/jumps.csv")
 
+
 rule simulation_comparison:
     input:
         jumps=SIM_JUMPS_TABLES,
         physics=rules.simulation_physics.output.table,
         code=script_code("simulation_comparison.py"),
     output:
-        table=report(f"{SIM_DIR}/comparison.csv", category="5. Simulation", caption="../report/comparison.rst"),
+        table=report(f"{SIM_DIR}/comparison.csv", category=REPORT["simulation"], caption="../report/comparison.rst"),
         markdown=f"{SIM_DIR}/comparison.md",
     log:
         "logs/simulation/comparison.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/simulation_comparison.py"
 
@@ -162,15 +187,18 @@ rule simulation_population:
     output:
         population=f"{SIM_DIR}/predicted_population.csv",
         effect=f"{SIM_DIR}/predicted_effect.csv",
-        figure=report(f"{SIM_DIR}/predicted_effect.png", category="5. Simulation",
-                      caption="../report/predicted_effect.rst"),
+        figure=report(
+            f"{SIM_DIR}/predicted_effect.png", category=REPORT["simulation"], caption="../report/predicted_effect.rst"
+        ),
+    log:
+        "logs/simulation/population.log",
+    conda:
+        CONDA_ENV
     params:
         sim=SIM,
         stimuli=config["stimuli"],
         dr=config["analysis"]["dr"],
         source=PREDICTING,
-    log:
-        "logs/simulation/population.log",
     script:
         "../scripts/simulation_population.py"
 
@@ -194,14 +222,21 @@ if "vtl" in SIM:
         output:
             trajectory=f"{VTL_DIR}/glides/{{run}}.csv",
             wav=f"{VTL_DIR}/glides/{{run}}.wav",
-            png=report(f"{VTL_DIR}/glides/{{run}}.png", category="5. Simulation", subcategory="VocalTractLab",
-                       labels={"run": "{run}"}, caption="../report/vtl_glide.rst"),
-        wildcard_constraints:
-            run="|".join(VTL_RUNS),
-        params:
-            vtl=VTL,
+            png=report(
+                f"{VTL_DIR}/glides/{{run}}.png",
+                category=REPORT["simulation"],
+                subcategory="VocalTractLab",
+                labels={"run": "{run}"},
+                caption="../report/vtl_glide.rst",
+            ),
         log:
             "logs/simulation/vtl_{run}.log",
+        wildcard_constraints:
+            run="|".join(VTL_RUNS),
+        conda:
+            CONDA_ENV
+        params:
+            vtl=VTL,
         script:
             "../scripts/simulate_vtl_glide.py"
 
@@ -212,10 +247,14 @@ if "vtl" in SIM:
         output:
             jumps=f"{VTL_DIR}/jumps.csv",
             summary=f"{VTL_DIR}/summary.csv",
-        params:
-            vtl=VTL,
         log:
             "logs/simulation/vtl_jumps.log",
+        conda:
+            CONDA_ENV
+        params:
+            vtl=VTL,
         script:
             "../scripts/simulation_vtl.py"
+
+
 # <<< VocalTractLab peer ------------------------------------------------------------------

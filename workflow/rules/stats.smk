@@ -78,10 +78,10 @@ rule montecarlo_dr:
         code=script_code("montecarlo_dr.py"),
     output:
         "results/montecarlo/dr_jump.csv",
-    benchmark:
-        "benchmarks/montecarlo_dr/all.tsv"
     log:
         "logs/stats/montecarlo_dr.log",
+    benchmark:
+        "benchmarks/montecarlo_dr/all.tsv"
     conda:
         CONDA_ENV
     params:

@@ -19,10 +19,10 @@ rule synthesize_subject:
         truth=f"{SYNTHETIC_DIR}/{{subject}}/truth.csv",
         truth_trials=f"{SYNTHETIC_DIR}/{{subject}}/truth_trials.csv",
         subject=f"{SYNTHETIC_DIR}/{{subject}}/subject.json",
-    benchmark:
-        "benchmarks/synthesize_subject/{subject}.tsv"
     log:
         "logs/synthetic/{subject}.log",
+    benchmark:
+        "benchmarks/synthesize_subject/{subject}.tsv"
     wildcard_constraints:
         subject="|".join(re.escape(s) for s in SYNTHETIC_SUBJECTS) or "(?!)",
     conda:
