@@ -204,7 +204,7 @@ def run_population(calibration_csv, population_csv, effect_csv, figure_png, sim_
                    dr_cfg: dict, source: str) -> pd.DataFrame:
     """``predicted_population.csv``, ``predicted_effect.csv`` and the effect figure (variant ``source``);
     the figure places the paper's fixed vowel effect (Table 2) on the predicted draws."""
-    from ..paper import paper_values
+    from ..report.paper import paper_values
     from .population import effect_table, plot_effect, simulate_population
 
     table2 = paper_values("table2")
