@@ -18,7 +18,7 @@ run costs on top, whatever the load. The order alternates between repeats so
 that a drift of the machine's load does not always favour the same run. Must hold: exit 0 for
 both, identical outputs, ratio within 2.
 
-Usage: ``python perf/slurm_overhead.py [--repeats 2] [--keep] [--timeout 1500]``
+Usage: ``python perf/slurm_overhead.py [--repeats 2] [--keep] [--timeout 1500] [--slurm-extra ARGS]``
 """
 
 from __future__ import annotations
@@ -121,6 +121,8 @@ def main() -> int:
     parser.add_argument("--repeats", type=int, default=2)
     parser.add_argument("--timeout", type=int, default=1500, help="seconds per snakemake run")
     parser.add_argument("--keep", action="store_true", help="keep the copies (path printed)")
+    parser.add_argument("--slurm-extra", default="", help="more snakemake arguments for the Slurm run, e.g. "
+                        "'--slurm-init-seconds-before-status-checks 5'")
     args = parser.parse_args()
 
     problem = slurm_ready()
@@ -131,7 +133,7 @@ def main() -> int:
     root = Path(tempfile.mkdtemp(prefix="modallock-slurm-overhead-"))
     print(f"workdir={root}")
     print(f"cpus={os.cpu_count()}")
-    runs = {"local": ["--cores", "2"], "slurm": ["--workflow-profile", "profiles/slurm"]}
+    runs = {"local": ["--cores", "2"], "slurm": ["--workflow-profile", "profiles/slurm", *args.slurm_extra.split()]}
     walls: dict[str, list[float]] = {"local": [], "slurm": []}
     cpus: dict[str, list[float]] = {"local": [], "slurm": []}
     ok = True
