@@ -785,3 +785,54 @@ report:
   locking_sketch:
     rise: oe_rise
     fall: oe_fall
+
+# In-silico participants (src/modallock/insilico, workflow/rules/insilico.smk, docs/insilico.md):
+# virtual singers made of the simulator and an auditory pitch controller perform the
+# experiment; their recordings go through the analysis and statistics stages' own code
+# into results/insilico/g{gain}/. Target `insilico` (not in `all`).
+insilico:
+  # Simulator variant the singers are made of (a member of simulator.sources): the
+  # energy-consistent source of the physical-validity review (docs/simulator-physics.md).
+  source: interactive
+  # Singers vs01.., each with her own pseudo-randomised trial list of n_blocks blocks of
+  # trials.block_size (the paper's design, "Experimental setup"; 4-5 blocks as the default
+  # cohort's subjects.tsv). Their seeds are seed + index (project choice).
+  singers: 8
+  n_blocks: [5, 5, 4, 5, 4, 5, 5, 4]
+  seed: 20261216
+  # Auditory feedback latency τ (s): pitch-shift reflex latencies of 0.1-0.2 s (Burnett,
+  # Freedland, Larson & Hain 1998, JASA 103:3153); a whole number of control intervals.
+  delay_s: 0.12
+  # Integral feedback gains g (1/s) studied; 0 is feed-forward only (the simulator's glide).
+  gains: [0, 2, 5, 10, 20]
+  # Control interval Δ (s; project choice): the correction is updated and held every 5 ms,
+  # the analysis' frame step, the paper variant's damping-controller envelope window, and
+  # short against τ.
+  control_interval_s: 0.005
+  # Bound of the correction |c| (cents; project choice: a singer does not push her
+  # tension more than half an octave away from her feed-forward plan).
+  max_correction_cents: 600.0
+  # The f0 she hears: latest cycle frequency of the glottal opening over window_s (s),
+  # running mean over smooth_s (s); no voice heard below min_amplitude_mm of half
+  # peak-to-peak opening (project choices; the same rules mark truth.csv's f0 silent).
+  heard:
+    window_s: 0.03
+    smooth_s: 0.01
+    min_amplitude_mm: 0.02
+  # The voice drawn per singer (the issue's ranges): F1 of [i] and [ɑ] by the length of the
+  # area function (270-350 Hz spans adult female [i], 750-900 Hz female [ɑ]; Hillenbrand
+  # et al. 1995, JASA 97:3099), p_sub conversational to loud (Titze 1994, ch. 3).
+  voice:
+    f1_range_hz:
+      i: [270.0, 350.0]
+      a: [750.0, 900.0]
+    p_sub_range_pa: [500.0, 1000.0]
+  # The recording: rate (Hz, >= recordings.min_sample_rate_hz), peak after normalisation
+  # (full scale = 1) and noise floor (dB re full scale, RMS), as the synthetic cohort's.
+  recording:
+    sample_rate_hz: 16000
+    peak_amplitude: 0.5
+    noise_floor_dbfs: -65.0
+  # The paper's fixed vowel effect and its SE (Table 2), the band of the compensation figure.
+  paper_vowel_effect: -0.017
+  paper_vowel_effect_se: 0.007

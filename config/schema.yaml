@@ -5,7 +5,7 @@ description: >
 type: object
 additionalProperties: false
 required: [subjects_sheet, exclusions_sheet, seed, stimuli, trials, session, recordings, synthetic, analysis,
-           stats, montecarlo, simulator, report]
+           stats, montecarlo, simulator, report, insilico]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -669,3 +669,48 @@ properties:
         properties:
           rise: {type: string}
           fall: {type: string}
+  insilico:
+    type: object
+    additionalProperties: false
+    required: [source, singers, n_blocks, seed, delay_s, gains, control_interval_s, max_correction_cents, heard,
+               voice, recording, paper_vowel_effect, paper_vowel_effect_se]
+    properties:
+      source: {enum: [paper, interactive]}
+      singers: {type: integer, minimum: 1, maximum: 200}
+      n_blocks: {type: array, minItems: 1, items: {type: integer, minimum: 1, maximum: 20}}
+      seed: {type: integer, minimum: 0}
+      delay_s: {type: number, minimum: 0, maximum: 1}
+      gains: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 1000}}
+      control_interval_s: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+      max_correction_cents: {type: number, minimum: 0, maximum: 2400}
+      heard:
+        type: object
+        additionalProperties: false
+        required: [window_s, smooth_s, min_amplitude_mm]
+        properties:
+          window_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          smooth_s: {type: number, exclusiveMinimum: 0, maximum: 1}
+          min_amplitude_mm: {type: number, exclusiveMinimum: 0}
+      voice:
+        type: object
+        additionalProperties: false
+        required: [f1_range_hz, p_sub_range_pa]
+        properties:
+          f1_range_hz:
+            type: object
+            additionalProperties: false
+            required: [i, a]
+            properties:
+              i: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/frequency_hz"}}
+              a: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/frequency_hz"}}
+          p_sub_range_pa: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}}
+      recording:
+        type: object
+        additionalProperties: false
+        required: [sample_rate_hz, peak_amplitude, noise_floor_dbfs]
+        properties:
+          sample_rate_hz: {type: integer, minimum: 8000}
+          peak_amplitude: {type: number, exclusiveMinimum: 0, maximum: 1}
+          noise_floor_dbfs: {type: number, maximum: 0}
+      paper_vowel_effect: {type: number}
+      paper_vowel_effect_se: {type: number, exclusiveMinimum: 0}
