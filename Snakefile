@@ -23,6 +23,7 @@ include: "workflow/rules/synthetic.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/stats.smk"
 include: "workflow/rules/simulation.smk"
+include: "workflow/rules/insilico.smk"
 include: "workflow/rules/report.smk"
 
 # On a cluster these run in the main Snakemake process, not as Slurm jobs: each takes about a
@@ -38,6 +39,8 @@ localrules:
     simulation_predicted_dr,
     stimuli_figures,
     session_playback,
+    insilico_compensation,
+    insilico_table1,
 
 
 rule all:

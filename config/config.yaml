@@ -834,5 +834,7 @@ insilico:
     peak_amplitude: 0.5
     noise_floor_dbfs: -65.0
   # The paper's fixed vowel effect and its SE (Table 2), the band of the compensation figure.
+  # The researcher's exclusions sheet for the singers' glides (as exclusions_sheet; empty).
+  exclusions_sheet: config/insilico_exclusions.tsv
   paper_vowel_effect: -0.017
   paper_vowel_effect_se: 0.007

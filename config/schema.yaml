@@ -673,7 +673,7 @@ properties:
     type: object
     additionalProperties: false
     required: [source, singers, n_blocks, seed, delay_s, gains, control_interval_s, max_correction_cents, heard,
-               voice, recording, paper_vowel_effect, paper_vowel_effect_se]
+               voice, recording, exclusions_sheet, paper_vowel_effect, paper_vowel_effect_se]
     properties:
       source: {enum: [paper, interactive]}
       singers: {type: integer, minimum: 1, maximum: 200}
@@ -712,5 +712,6 @@ properties:
           sample_rate_hz: {type: integer, minimum: 8000}
           peak_amplitude: {type: number, exclusiveMinimum: 0, maximum: 1}
           noise_floor_dbfs: {type: number, maximum: 0}
+      exclusions_sheet: {type: string}
       paper_vowel_effect: {type: number}
       paper_vowel_effect_se: {type: number, exclusiveMinimum: 0}

@@ -24,7 +24,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 # The stages, in the order the Snakefile includes their rule files (every one is always there).
-STAGES = ("stimuli", "synthetic", "analysis", "stats", "simulation", "report")
+STAGES = ("stimuli", "synthetic", "analysis", "stats", "simulation", "insilico", "report")
 
 # The report's categories (`snakemake --report`), one per stage; every rule file names
 # its category through this table, so the report's sections are defined once.
@@ -35,6 +35,7 @@ REPORT = {
     "stats": "3. Statistics",
     "montecarlo": "4. Monte Carlo",
     "simulation": "5. Simulation",
+    "insilico": "6. In silico",
 }
 
 # The software environment of every step, for `snakemake --software-deployment-method conda`
