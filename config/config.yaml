@@ -794,6 +794,9 @@ insilico:
   # Simulator variant the singers are made of (a member of simulator.sources): the
   # energy-consistent source of the physical-validity review (docs/simulator-physics.md).
   source: interactive
+  # The tract's pressure on the folds (p_c = ρΨ_t(0)); false: p_c = 0, the tract only
+  # listens (the control of the tests: then the vowel cannot act on f0).
+  counter_pressure: true
   # Singers vs01.., each with her own pseudo-randomised trial list of n_blocks blocks of
   # trials.block_size (the paper's design, "Experimental setup"; 4-5 blocks as the default
   # cohort's subjects.tsv). Their seeds are seed + index (project choice).

@@ -672,10 +672,12 @@ properties:
   insilico:
     type: object
     additionalProperties: false
-    required: [source, singers, n_blocks, seed, delay_s, gains, control_interval_s, max_correction_cents, heard,
+    required: [source, counter_pressure, singers, n_blocks, seed, delay_s, gains, control_interval_s,
+               max_correction_cents, heard,
                voice, recording, exclusions_sheet, paper_vowel_effect, paper_vowel_effect_se]
     properties:
       source: {enum: [paper, interactive]}
+      counter_pressure: {type: boolean}
       singers: {type: integer, minimum: 1, maximum: 200}
       n_blocks: {type: array, minItems: 1, items: {type: integer, minimum: 1, maximum: 20}}
       seed: {type: integer, minimum: 0}

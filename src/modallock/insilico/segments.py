@@ -29,11 +29,14 @@ class IntervalRunner:
     model : VowelModel
     n_steps : int
         Simulator steps per interval.
+    counter_pressure : bool
+        The tract's pressure acts on the folds (``p_c = ρΨ_t(0)``) or not (``p_c = 0``).
     """
 
-    def __init__(self, model: VowelModel, n_steps: int):
+    def __init__(self, model: VowelModel, n_steps: int, counter_pressure: bool = True):
         self.model = model
         self.n = int(n_steps)
+        self.feedback = bool(counter_pressure)
         self.out = np.zeros((self.n, len(loop.OUT_COLUMNS)))
         self.interactive = model.source == "interactive"
         fp = model.folds
@@ -56,8 +59,8 @@ class IntervalRunner:
                           model.modal.table)
 
     def start(self, p_steps: np.ndarray) -> None:
-        """The pre-roll: ``model.simulate(p_steps)`` with feedback; its end state is kept."""
-        res = self.model.simulate(np.asarray(p_steps, float), feedback=True)
+        """The pre-roll: ``model.simulate(p_steps)``; its end state is kept."""
+        res = self.model.simulate(np.asarray(p_steps, float), feedback=self.feedback)
         st = res.final_state
         self.x = st["x"].copy()
         self.y = np.ascontiguousarray(st["y"].copy())
@@ -82,12 +85,12 @@ class IntervalRunner:
             else:
                 damping = m.damping
             status, step, self.flow = interactive.run_loop(
-                self.x, self.flow, self.y, self.pi0, p_steps, True, *self._args, damping, m.opening_limit,
+                self.x, self.flow, self.y, self.pi0, p_steps, self.feedback, *self._args, damping, m.opening_limit,
                 m.pressure_limit, self.out)
         else:
             self.ctrl[1] = self.beta_i
             status, step, self.flow, self.beta_i = loop.run_loop(
-                self.x, self.flow, self.y, self.pi0, p_steps, True, *self._args, self.ctrl, m.opening_limit,
+                self.x, self.flow, self.y, self.pi0, p_steps, self.feedback, *self._args, self.ctrl, m.opening_limit,
                 m.pressure_limit, self.out)
         if status != loop.STATUS_OK:
             try:

@@ -147,7 +147,7 @@ class TrialRun:
 
 
 def perform_trial(model: VowelModel, sim: dict, ctrl: AuditoryController, pitch, trial: int,
-                  heard_cfg: dict) -> TrialRun:
+                  heard_cfg: dict, counter_pressure: bool = True) -> TrialRun:
     """Simulate one trial of ``pitch`` (a :class:`~modallock.synthetic.voice.TrialPitch`)
     under ``ctrl``; see the module docstring.
 
@@ -180,7 +180,7 @@ def perform_trial(model: VowelModel, sim: dict, ctrl: AuditoryController, pitch,
     hw = max(2, int(round(float(heard_cfg["window_s"]) / dt)))
     min_amp = float(heard_cfg["min_amplitude_mm"]) * 1e-3
     smooth = float(heard_cfg["smooth_s"])
-    runner = IntervalRunner(model, n_c)
+    runner = IntervalRunner(model, n_c, counter_pressure)
     try:
         runner.start(np.full(n_settle + 1, p_first))
         p_prev = p_first
@@ -280,7 +280,8 @@ def sing_session(trial_list: pd.DataFrame, seed: int, gain_per_s: float, config:
         ctrl = AuditoryController(schedule_from(calibration, row.direction), float(gain_per_s),
                                   float(ins["delay_s"]), float(ins["control_interval_s"]),
                                   float(ins["max_correction_cents"]))
-        run = perform_trial(models[row.vowel], sim, ctrl, pitch, int(row.trial), ins["heard"])
+        run = perform_trial(models[row.vowel], sim, ctrl, pitch, int(row.trial), ins["heard"],
+                            bool(ins["counter_pressure"]))
         if run.unstable:
             unstable.append({"trial": int(row.trial), "message": run.unstable})
             if log:
@@ -300,6 +301,7 @@ def sing_session(trial_list: pd.DataFrame, seed: int, gain_per_s: float, config:
     pcm = np.clip(np.round(audio * 32767.0), -32768, 32767).astype(np.int16)
     subject = {"seed": int(seed), "gain_per_s": float(gain_per_s), "delay_s": float(ins["delay_s"]),
                "control_interval_s": float(ins["control_interval_s"]), "source": ins["source"],
+               "counter_pressure": bool(ins["counter_pressure"]),
                "sample_rate_hz": fs, "voice": asdict(voice), "performance": performer.to_dict(),
                "unstable_trials": unstable}
     return {"audio": pcm, "sample_rate_hz": fs, "trials": trials, "truth": pd.concat(truths, ignore_index=True),
