@@ -1,0 +1,51 @@
+"""The in-silico experiment as a real Snakemake run on a small cohort."""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats
+
+from modallock.analysis.glides import GLIDE_COLUMNS
+from modallock.insilico.singer import TRUTH_COLUMNS
+from modallock.insilico.stage import COMPENSATION_COLUMNS
+
+
+def test_no_feedback_no_counter_pressure_gives_no_vowel_effect(workflow_copy):
+    """g = 0 and p_c = 0 (the tract only listens): the vowels' DRs do not differ, i.e. the
+    mixed model's 95 % interval of the vowel effect contains 0 (4 singers x 24 glides, the
+    paper variant's folds, which voice through the whole glide without the counter pressure)."""
+    wf = workflow_copy
+    wf.update_config({"insilico": {"singers": 4, "n_blocks": [1], "gains": [0], "source": "paper",
+                                   "counter_pressure": False}})
+    assert "insilico_sing" not in wf.planned_jobs()  # not part of `all`
+    wf.run("insilico")
+    out = wf.root / "results" / "insilico"
+    glides = pd.read_csv(out / "g0" / "glides" / "all.csv")
+    assert tuple(glides.columns) == GLIDE_COLUMNS
+    assert glides["subject"].nunique() == 4 and len(glides) == 96
+    assert glides["included"].mean() > 0.8
+    comp = pd.read_csv(out / "compensation.csv")
+    assert tuple(comp.columns) == COMPENSATION_COLUMNS
+    row = comp.iloc[0]
+    lme = pd.read_csv(out / "g0" / "stats" / "lme.csv").set_index("term")
+    assert row["vowel_effect"] == pytest.approx(lme.loc["vowel", "estimate"], abs=1e-6)  # written to 6 decimals
+    z = stats.t.ppf(0.975, lme.loc["vowel", "df"])
+    lo, hi = row["vowel_effect"] - z * row["vowel_effect_se"], row["vowel_effect"] + z * row["vowel_effect_se"]
+    assert lo < 0.0 < hi, (lo, hi)
+    assert row["jumps_per_glide_i"] == 0 and row["jumps_per_glide_a"] == 0  # no tract, no jump
+    # the recordings contract and the truth beside it
+    folder = out / "g0" / "recordings" / "vs01"
+    truth = pd.read_csv(folder / "truth.csv")
+    assert tuple(truth.columns) == TRUTH_COLUMNS
+    meta = json.loads((folder / "subject.json").read_text())
+    assert meta["counter_pressure"] is False and meta["gain_per_s"] == 0.0
+    # the simulator's own f0 follows f̃0 without the counter pressure
+    v = truth.dropna(subset=["f0_hz", "f_tilde_hz"])
+    assert np.median(np.abs(v["f0_hz"] / v["f_tilde_hz"] - 1)) < 0.02
+    for name in ("table1.csv", "ttests.csv", "model_selection.csv"):
+        assert (out / "g0" / "stats" / name).stat().st_size > 0
+    assert (out / "compensation.png").stat().st_size > 0 and (out / "g0" / "figures" / "vs01.png").exists()
+    t1 = pd.read_csv(out / "table1_vs_paper.csv")
+    assert len(t1) == 10 and {"paper_mean", "project_mean"} <= set(t1.columns)
