@@ -68,13 +68,12 @@ rule insilico_sing:
         "../scripts/insilico_sing.py"
 
 
-# The analysis stage's own rule script, on an in-silico recording.
+# The analysis stage's own function (validation, Praat f0, fullness, DR, qualification) on a recording.
 rule insilico_analyse:
     input:
         recording=[f"{INS_DIR}/g{{gain}}/recordings/{{subject}}/trials.csv",
                    f"{INS_DIR}/g{{gain}}/recordings/{{subject}}/session.wav"],
-        aligned=[],
-        code=script_code("analyse_subject.py"),
+        code=script_code("insilico_analyse.py"),
     output:
         f0=f"{INS_DIR}/g{{gain}}/f0/{{subject}}.csv",
         glides=f"{INS_DIR}/g{{gain}}/glides/{{subject}}.csv",
@@ -94,7 +93,7 @@ rule insilico_analyse:
         stimuli=config["stimuli"],
         analysis=INS_ANALYSIS_CONFIG,
     script:
-        "../scripts/analyse_subject.py"
+        "../scripts/insilico_analyse.py"
 
 
 # The analysis stage's own aggregate (qualification, exclusions) over one gain's singers.
@@ -103,7 +102,7 @@ rule insilico_aggregate:
         glides=expand(f"{INS_DIR}/g{{{{gain}}}}/glides/{{singer}}.csv", singer=INS_SINGERS),
         subjects=expand(f"{INS_DIR}/g{{{{gain}}}}/subjects/{{singer}}.csv", singer=INS_SINGERS),
         exclusions=INS["exclusions_sheet"],
-        code=script_code("analysis_aggregate.py"),
+        code=script_code("insilico_aggregate.py"),
     output:
         glides=f"{INS_DIR}/g{{gain}}/glides/all.csv",
         subjects=f"{INS_DIR}/g{{gain}}/subjects.csv",
@@ -113,7 +112,7 @@ rule insilico_aggregate:
     conda:
         CONDA_ENV
     script:
-        "../scripts/analysis_aggregate.py"
+        "../scripts/insilico_aggregate.py"
 
 
 # The statistics stage's own functions on one gain's cohort.
