@@ -53,10 +53,10 @@ rule insilico_sing:
         trials=f"{INS_DIR}/g{{gain}}/recordings/{{singer}}/trials.csv",
         truth=f"{INS_DIR}/g{{gain}}/recordings/{{singer}}/truth.csv",
         subject=f"{INS_DIR}/g{{gain}}/recordings/{{singer}}/subject.json",
-    benchmark:
-        "benchmarks/insilico_sing/g{gain}_{singer}.tsv"
     log:
         "logs/insilico/sing_g{gain}_{singer}.log",
+    benchmark:
+        "benchmarks/insilico_sing/g{gain}_{singer}.tsv"
     conda:
         CONDA_ENV
     params:
@@ -71,8 +71,10 @@ rule insilico_sing:
 # The analysis stage's own function (validation, Praat f0, fullness, DR, qualification) on a recording.
 rule insilico_analyse:
     input:
-        recording=[f"{INS_DIR}/g{{gain}}/recordings/{{subject}}/trials.csv",
-                   f"{INS_DIR}/g{{gain}}/recordings/{{subject}}/session.wav"],
+        recording=[
+            f"{INS_DIR}/g{{gain}}/recordings/{{subject}}/trials.csv",
+            f"{INS_DIR}/g{{gain}}/recordings/{{subject}}/session.wav",
+        ],
         code=script_code("insilico_analyse.py"),
     output:
         f0=f"{INS_DIR}/g{{gain}}/f0/{{subject}}.csv",
@@ -80,10 +82,10 @@ rule insilico_analyse:
         diagnostics=f"{INS_DIR}/g{{gain}}/glides/diagnostics/{{subject}}.csv",
         subject=f"{INS_DIR}/g{{gain}}/subjects/{{subject}}.csv",
         textgrid=f"{INS_DIR}/g{{gain}}/textgrids/{{subject}}.TextGrid",
-    wildcard_constraints:
-        subject=INS_SINGER_RE,
     log:
         "logs/insilico/analyse_g{gain}_{subject}.log",
+    wildcard_constraints:
+        subject=INS_SINGER_RE,
     conda:
         CONDA_ENV
     params:
@@ -145,8 +147,12 @@ rule insilico_compensation:
         trials=expand(f"{INS_DIR}/g{{gain}}/recordings/{{singer}}/trials.csv", gain=INS_GAINS, singer=INS_SINGERS),
         code=script_code("insilico_compensation.py"),
     output:
-        csv=report(f"{INS_DIR}/compensation.csv", category=REPORT["insilico"], caption="../report/insilico_compensation.rst"),
-        png=report(f"{INS_DIR}/compensation.png", category=REPORT["insilico"], caption="../report/insilico_compensation.rst"),
+        csv=report(
+            f"{INS_DIR}/compensation.csv", category=REPORT["insilico"], caption="../report/insilico_compensation.rst"
+        ),
+        png=report(
+            f"{INS_DIR}/compensation.png", category=REPORT["insilico"], caption="../report/insilico_compensation.rst"
+        ),
     log:
         "logs/insilico/compensation.log",
     conda:
@@ -187,8 +193,12 @@ rule insilico_singer_figure:
         subject=f"{INS_DIR}/g{{gain}}/recordings/{{singer}}/subject.json",
         code=script_code("insilico_singer_figure.py"),
     output:
-        report(f"{INS_DIR}/g{{gain}}/figures/{{singer}}.png", category=REPORT["insilico"],
-               subcategory="one singer's glides", caption="../report/insilico_singer.rst"),
+        report(
+            f"{INS_DIR}/g{{gain}}/figures/{{singer}}.png",
+            category=REPORT["insilico"],
+            subcategory="one singer's glides",
+            caption="../report/insilico_singer.rst",
+        ),
     log:
         "logs/insilico/figure_g{gain}_{singer}.log",
     conda:
@@ -205,7 +215,7 @@ INSILICO_TARGETS = (
 
 
 rule insilico:
-    # `snakemake --cores 2 insilico` runs the in-silico experiment (not part of `all`).
-    localrule: True
     input:
         INSILICO_TARGETS,
+    # `snakemake --cores 2 insilico` runs the in-silico experiment (not part of `all`).
+    localrule: True
