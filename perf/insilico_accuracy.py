@@ -10,7 +10,8 @@ of Praat's f0 on frames voiced in both; the share of full glides whose DR from t
 extracted f0 is within 0.02 of the DR of the simulator's f0; as
 ``perf/analysis_accuracy.py`` does for the synthetic cohort (the same functions). Also the
 voicing of the simulator itself: the share of the intended (voiced) frames on which the
-folds oscillate, and the share of unstable trials.
+folds oscillate (all, and per vowel), the median of its f0 over the intention per vowel,
+the share of frames with the correction at its bound, and the unstable trials.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ def gain_accuracy(folder: Path, config: dict) -> dict:
     dcfg = config["analysis"]["dr"]
     f_low = config["stimuli"]["glide"]["f_low_hz"]
     frames, drs, voiced, unstable, n_trials = [], [], [], 0, 0
+    per_vowel = {"i": [], "a": []}
+    c_max = float(config["insilico"]["max_correction_cents"])
     for rec in sorted((folder / "recordings").iterdir()):
         singer = rec.name
         truth = pd.read_csv(rec / "truth.csv")
@@ -41,6 +44,10 @@ def gain_accuracy(folder: Path, config: dict) -> dict:
         n_trials += truth["trial"].nunique()
         intended = truth["intention_hz"].notna()
         voiced.append(truth.loc[intended, "f0_hz"].notna().to_numpy())
+        vowel_of = pd.read_csv(rec / "trials.csv").set_index("trial")["vowel"]
+        tv = truth[intended].assign(vowel=lambda d: d["trial"].map(vowel_of))
+        for v in per_vowel:
+            per_vowel[v].append(tv[tv["vowel"] == v])
         f0 = pd.read_csv(folder / "f0" / f"{singer}.csv")
         frames.append(f0_errors(f0, truth[["trial", "time_s", "f0_hz"]])["rel_error"])
         d = dr_errors(glides[glides["subject"] == singer], truth[["trial", "time_s", "f0_hz"]], f_low,
@@ -48,13 +55,20 @@ def gain_accuracy(folder: Path, config: dict) -> dict:
         drs.append(d)
     frames = pd.concat(frames)
     d = pd.concat(drs)
+    extra = {}
+    for v, parts in per_vowel.items():
+        tv = pd.concat(parts)
+        extra[f"voiced_{v}_%"] = 100 * tv["f0_hz"].notna().mean()
+        extra[f"f0_over_intention_{v}"] = (tv["f0_hz"] / tv["intention_hz"]).median()
+        c = 1200 * np.log2(tv["f_tilde_hz"] / tv["intention_hz"])
+        extra[f"c_at_bound_{v}_%"] = 100 * (c.abs() >= c_max - 1).mean()
     full = d[d["full"]]
     return {"frames": len(frames), "median_f0_err_%": 100 * frames.median(),
             "p95_f0_err_%": 100 * frames.quantile(0.95), "full_glides": len(full),
             "dr_within_0.02_%": 100 * (full["abs_error"] <= 0.02).mean() if len(full) else np.nan,
             "median_dr_err": full["abs_error"].median() if len(full) else np.nan,
             "simulator_voiced_%": 100 * np.concatenate(voiced).mean(), "unstable_trials": unstable,
-            "trials": n_trials}
+            "trials": n_trials, **extra}
 
 
 if __name__ == "__main__":
