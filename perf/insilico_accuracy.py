@@ -26,7 +26,7 @@ import pandas as pd
 
 from modallock.analysis.accuracy import dr_errors, f0_errors
 from modallock.config import load_config
-from modallock.insilico.stage import gain_label
+from modallock.insilico.labels import gain_label
 
 
 def gain_accuracy(folder: Path, config: dict) -> dict:

@@ -5,7 +5,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from modallock.insilico.stage import gain_label, jumps_per_glide, run_stats
+from modallock.insilico.labels import gain_label
+from modallock.insilico.stage import jumps_per_glide, run_stats
 
 FIXTURE = Path(__file__).parents[1] / "stats" / "data" / "glides_fixture.csv"
 

@@ -6,7 +6,7 @@
 # One job per singer and gain. Target `insilico`; not part of `all` (its cost: docs/insilico.md).
 import re
 
-from modallock.insilico.stage import gain_label
+from modallock.insilico.labels import gain_label
 
 INS = config["insilico"]
 INS_DIR = "results/insilico"

@@ -16,17 +16,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .labels import gain_label
+
 log = logging.getLogger(__name__)
 
 COMPENSATION_COLUMNS = ("gain_per_s", "delay_s", "n_singers", "n_included", "mean_dr_i", "mean_dr_a",
                         "vowel_effect", "vowel_effect_se", "vowel_effect_p", "jumps_per_glide_i",
                         "jumps_per_glide_a", "note")
-
-
-def gain_label(gain: float) -> str:
-    """``{gain}`` of the paths: the gain as written in config (``0`` -> ``0``, ``2.5`` -> ``2.5``)."""
-    g = float(gain)
-    return str(int(g)) if g.is_integer() else f"{g:g}"
 
 
 def run_sing(folder, trial_list_csv, seed: int, gain_per_s: float, config: dict, calibration_csv,
