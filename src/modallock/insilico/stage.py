@@ -46,7 +46,7 @@ def run_stats(glides_csv, out: dict, stats_cfg: dict, logger: logging.Logger = l
     gets empty tables (header only) and a ``.note.txt`` beside each with the reason."""
     from ..stats.data import StatsInputError
     from ..stats.descriptives import TABLE1_COLUMNS
-    from ..stats.mixed import LME_COLUMNS
+    from ..stats.mixed import LME_COLUMNS, FitError
     from ..stats.stage import run_mixed, run_table1, run_ttests
 
     try:
@@ -61,7 +61,7 @@ def run_stats(glides_csv, out: dict, stats_cfg: dict, logger: logging.Logger = l
         _empty(out["ttests"], ("test",), str(exc))
     try:
         run_mixed(glides_csv, out["lme"], out["selection"], out["fit"], stats_cfg)
-    except (StatsInputError, ValueError, np.linalg.LinAlgError) as exc:
+    except (StatsInputError, FitError, ValueError, np.linalg.LinAlgError) as exc:
         logger.warning("no mixed model for %s: %s", glides_csv, exc)
         for key in ("lme", "selection", "fit"):
             _empty(out[key], LME_COLUMNS if key == "lme" else ("term",), str(exc))
