@@ -25,6 +25,7 @@ include: "workflow/rules/synthetic.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/stats.smk"
 include: "workflow/rules/simulation.smk"
+include: "workflow/rules/insilico.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -41,6 +42,8 @@ localrules:
     simulation_predicted_dr,
     stimuli_figures,
     session_playback,
+    insilico_compensation,
+    insilico_table1,
 
 
 rule all:

@@ -35,6 +35,7 @@ REPORT = {
     "stats": "3. Statistics",
     "montecarlo": "4. Monte Carlo",
     "simulation": "5. Simulation",
+    "insilico": "6. In silico",
 }
 
 # The software environment of every step, for `snakemake --software-deployment-method conda`
