@@ -125,8 +125,12 @@ def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, loc
     # the real subject's trial list alone
     assert jobs.get(SUBJECT_CHAIN) == 2 and jobs.get("group_subject_trial_list") == 1, jobs
     assert not any(k.startswith(("rule_trial_list", "rule_synthesize", "rule_analyse", "rule_glide")) for k in jobs), jobs
-    # the simulator's glides (2) and predicted trajectories (2) are Slurm jobs of their own
-    assert jobs.get("rule_simulate_glide") == 2 and jobs.get("rule_simulate_predicted") == 2, jobs
+    # the simulator's glides and predicted trajectories are Slurm jobs of their own, one per
+    # glide (or vowel) and variant
+    sim = wf.read_config()["simulator"]
+    n_sources = len(sim["sources"])
+    assert jobs.get("rule_simulate_glide") == len(sim["glides"]) * n_sources, jobs
+    assert jobs.get("rule_simulate_predicted") == len(sim["predicted_vowels"]) * n_sources, jobs
     # the sub-second rules ran in the main process
     for local_rule in ("analysis_aggregate", "stats_table1", "provenance", "session_playback", "stimuli_figures"):
         assert f"rule_{local_rule}" not in jobs, jobs
