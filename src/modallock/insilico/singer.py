@@ -256,6 +256,7 @@ def sing_session(trial_list: pd.DataFrame, seed: int, gain_per_s: float, config:
     from ..stimuli.session import schedule, schedule_samples
     from ..stimuli.sounds import GlideSpec
     from ..synthetic.cohort import check_config as check_synthetic
+    from ..synthetic.cohort import finish_session_audio
     from ..synthetic.voice import draw_subject, trial_pitch
 
     ins = config["insilico"]
@@ -293,12 +294,8 @@ def sing_session(trial_list: pd.DataFrame, seed: int, gain_per_s: float, config:
                              f"session.inter_trial_pause_s or shorten synthetic.voice.tail_s")
         audio[start:start + len(x)] += x
         truths.append(run.truth)
-    peak = np.max(np.abs(audio))
-    if peak > 0:
-        audio *= float(rec["peak_amplitude"]) / peak
-    floor_rng = np.random.default_rng([SEED_SALT, int(seed), 3])
-    audio += 10.0 ** (float(rec["noise_floor_dbfs"]) / 20.0) * floor_rng.standard_normal(n_total)
-    pcm = np.clip(np.round(audio * 32767.0), -32768, 32767).astype(np.int16)
+    pcm = finish_session_audio(audio, rec["peak_amplitude"], rec["noise_floor_dbfs"],
+                               np.random.default_rng([SEED_SALT, int(seed), 3]))
     subject = {"seed": int(seed), "gain_per_s": float(gain_per_s), "delay_s": float(ins["delay_s"]),
                "control_interval_s": float(ins["control_interval_s"]), "source": ins["source"],
                "counter_pressure": bool(ins["counter_pressure"]),

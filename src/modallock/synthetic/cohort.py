@@ -216,14 +216,25 @@ def synthesize_subject(trial_list: pd.DataFrame, profile: str, seed: int, config
         breath = lfilter([1.0, -BREATH_PREEMPHASIS], [1.0], rng.standard_normal(len(voice)))
         level = np.sqrt(np.mean(voice**2) / max(np.mean(envelope**2), 1e-24))
         audio[n_first : n_first + len(voice)] += voice + breath_gain * level * envelope * breath / np.std(breath)
-    peak = np.max(np.abs(audio))
-    if peak > 0:
-        audio *= float(cfg["peak_amplitude"]) / peak
-    floor_rng = np.random.default_rng([SEED_SALT, int(seed), 2])
-    audio += 10.0 ** (float(cfg["noise_floor_dbfs"]) / 20.0) * floor_rng.standard_normal(n_total)
-    pcm = np.clip(np.round(audio * 32767.0), -32768, 32767).astype(np.int16)
+    pcm = finish_session_audio(audio, cfg["peak_amplitude"], cfg["noise_floor_dbfs"],
+                               np.random.default_rng([SEED_SALT, int(seed), 2]))
     return SyntheticSession(audio=pcm, sample_rate_hz=fs, trials=trials, truth=truth_table(pitches),
                             truth_trials=pd.DataFrame([p.info for p in pitches]), subject=subject, seed=int(seed))
+
+
+def finish_session_audio(audio: np.ndarray, peak_amplitude: float, noise_floor_dbfs: float,
+                         floor_rng: np.random.Generator) -> np.ndarray:
+    """A session's voices as 16-bit PCM: scaled to ``peak_amplitude`` (full scale = 1), plus a
+    white noise floor at ``noise_floor_dbfs`` (dB re full scale) from ``floor_rng``.
+
+    ``audio`` (float, full scale = 1) is scaled in place. Shared by the synthetic cohort and the
+    in-silico singers, so that both recordings reach the analysis alike.
+    """
+    peak = np.max(np.abs(audio))
+    if peak > 0:
+        audio *= float(peak_amplitude) / peak
+    audio += 10.0 ** (float(noise_floor_dbfs) / 20.0) * floor_rng.standard_normal(len(audio))
+    return np.clip(np.round(audio * 32767.0), -32768, 32767).astype(np.int16)
 
 
 def write_session(folder: str | Path, session: SyntheticSession) -> dict[str, Path]:
