@@ -12,8 +12,11 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
-check_config_files(workflow.configfiles)
-check_config(config, f"{workflow.basedir}/config/schema.yaml")
+# The main process checks; the jobs it starts (each parses the workflow again, on a cluster
+# twice per job) get the config it checked.
+if workflow.is_main_process:
+    check_config_files(workflow.configfiles)
+    check_config(config, f"{workflow.basedir}/config/schema.yaml")
 
 
 report: "workflow/report/workflow.rst"
@@ -29,10 +32,17 @@ include: "workflow/rules/insilico.smk"
 include: "workflow/rules/report.smk"
 
 
-# On a cluster these run in the main Snakemake process, not as Slurm jobs: each takes about a
-# second (aggregates, tables, provenance, jumps, predicted DR, stimuli figures, session
-# playback), less than a Slurm job needs to start (docs/cluster.md).
+# On a cluster these run in the main Snakemake process, not as Slurm jobs: each takes at most
+# a second or two (aggregates, tables, provenance, jumps, physics and comparison tables,
+# predicted DR, stimuli and their figures, trial lists, session playback, the simulator's
+# calibration), less than a Slurm job costs to start and to parse the workflow twice
+# (docs/cluster.md).
 localrules:
+    stimuli,
+    trial_list,
+    simulation_calibrate,
+    simulation_physics,
+    simulation_comparison,
     analysis_aggregate,
     stats_table1,
     stats_ttests,

@@ -38,9 +38,8 @@ from pathlib import Path
 PROJECT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(PROJECT / "src"))
 
-from modallock.reproduce import differing_outputs, output_files  # noqa: E402
+from modallock.reproduce import WORKFLOW_PARTS, differing_outputs, output_files  # noqa: E402
 
-WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src")
 #: the project's bound: the Slurm run within this factor of the local run's wall time
 MAX_RATIO = 2.0
 
@@ -171,7 +170,8 @@ def main() -> int:
     print(f"local_cpu_median_s={statistics.median(cpus['local']):.1f}")
     print(f"slurm_cpu_median_s={statistics.median(cpus['slurm']):.1f}")
     print(f"cpu_ratio_of_medians={statistics.median(cpus['slurm']) / statistics.median(cpus['local']):.2f}")
-    print(f"within_{MAX_RATIO:g}x={ratio <= MAX_RATIO}")
+    # the bound counts only for runs that both finished with identical outputs
+    print(f"within_{MAX_RATIO:g}x={ok and ratio <= MAX_RATIO}")
     print(f"load1_after={os.getloadavg()[0]:.2f}")
     if not args.keep:
         shutil.rmtree(root)

@@ -14,9 +14,7 @@ import yaml
 
 PROJECT = Path(__file__).resolve().parents[1]
 
-#: What a temporary copy of the workflow contains: the copy runs its own package sources
-#: (``src`` on PYTHONPATH), as a checkout does, and finds its workflow profile (``profiles``).
-WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src", "requirements")
+from modallock.reproduce import WORKFLOW_PARTS  # noqa: E402  (what a temporary copy contains)
 
 
 @pytest.fixture(scope="session")

@@ -19,15 +19,15 @@ slurm-status-command: sacct
 # Seconds between status checks while jobs finish (the executor's default is 40 s; every stage
 # of the workflow waits up to this long before the next is submitted). One sacct/squeue call per
 # check for the whole run, backing off by 10 s per check up to 180 s while nothing finishes.
-slurm-init-seconds-before-status-checks: 10
+slurm-init-seconds-before-status-checks: 5
 # Slurm's own job logs (stdout/stderr of each job), kept also for jobs that succeed.
 slurm-logdir: logs/slurm
 slurm-keep-successful-logs: true
 
-# One Slurm job per subject: its trial list, synthetic session, analysis and figure run one
-# after the other in a single allocation (a Slurm job costs several seconds to start).
+# One Slurm job per subject: its synthetic session, analysis and figure run one after the
+# other in a single allocation (a Slurm job costs several seconds to start; the trial list
+# before them is a local rule).
 groups:
-  - trial_list=subject
   - synthesize_subject=subject
   - analyse_subject=subject
   - glide_figure=subject

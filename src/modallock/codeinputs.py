@@ -20,6 +20,8 @@ This module is imported when the workflow is parsed: it stays light (standard li
 from __future__ import annotations
 
 import ast
+import json
+import os
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -240,3 +242,63 @@ def import_closure(script: str, src_dir: str, reachable_only: bool = True) -> tu
                 wanted.add("__getattr__")  # PEP 562: a name the module does not define
         follow(module, wanted)
     return tuple(sorted(str(p) for p in set(files.values())))
+
+
+def source_fingerprint(folders: list[str]) -> str:
+    """(size, mtime, ctime, inode) of every ``*.py`` under ``folders``, as one string.
+
+    Any edit, replacement (``cp -p`` keeps the mtime but not the ctime or the inode),
+    addition or removal of a source file changes it.
+    """
+    entries = []
+    for folder in folders:
+        for path in sorted(Path(folder).rglob("*.py")):
+            st = path.stat()
+            entries.append(f"{path}:{st.st_size}:{st.st_mtime_ns}:{st.st_ctime_ns}:{st.st_ino}")
+    return "\n".join(entries)
+
+
+class ClosureCache:
+    """:func:`import_closure` of a workflow's scripts, remembered across parses.
+
+    Every Snakemake process parses the workflow (on a cluster, every job does, twice), and
+    reading the package's sources is a good part of a parse. The closures are kept in a
+    JSON file under ``.snakemake`` and reused while no source file of ``src_dir`` or of the
+    scripts' folder changed (:func:`source_fingerprint`); unwritable, they are computed
+    every time.
+
+    Parameters
+    ----------
+    scripts_dir, src_dir : str
+        The workflow's scripts folder and the folder that holds the package.
+    cache_path : str or Path
+        The JSON file.
+    """
+
+    def __init__(self, scripts_dir: str, src_dir: str, cache_path: str | Path):
+        self.src_dir = src_dir
+        self.scripts_dir = scripts_dir
+        self.cache_path = Path(cache_path)
+        self.fingerprint = source_fingerprint([src_dir, scripts_dir])
+        try:
+            stored = json.loads(self.cache_path.read_text())
+        except (OSError, ValueError):
+            stored = {}
+        self.closures = stored.get("closures", {}) if stored.get("fingerprint") == self.fingerprint else {}
+
+    def __call__(self, script: str) -> list[str]:
+        """The closure of ``script`` (a file name in the scripts folder)."""
+        if script not in self.closures:
+            path = str(Path(self.scripts_dir, script))
+            self.closures[script] = list(import_closure(path, self.src_dir))
+            self._write()
+        return list(self.closures[script])
+
+    def _write(self) -> None:
+        try:
+            self.cache_path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = self.cache_path.with_name(f"{self.cache_path.name}.tmp{os.getpid()}")
+            tmp.write_text(json.dumps({"fingerprint": self.fingerprint, "closures": self.closures}))
+            tmp.replace(self.cache_path)
+        except OSError:
+            pass

@@ -9,6 +9,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+#: What a copy of the workflow needs to run on its own (tests, benchmarks): the copy runs its
+#: own package sources (``src`` on PYTHONPATH), as a checkout does, finds its workflow profile
+#: (``profiles``) and the lock file that provenance compares with (``requirements``).
+WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src", "requirements")
+
 #: Files whose content legitimately differs between runs, and the JSON keys that do:
 #: ``results/provenance.json`` records when it was written.
 VOLATILE_JSON_KEYS = {"provenance.json": ("created_utc",)}

@@ -38,7 +38,7 @@ SETUP = PROJECT / "tests" / "cluster" / "setup_local_slurm.sh"
 SLURM_CONF = Path("/etc/slurm/slurm.conf")
 ACCOUNT = "modallock"  # made by the setup script
 #: the executor's log folder of a group job: the group's name and its rules
-SUBJECT_CHAIN = "group_subject_analyse_subject_glide_figure_synthesize_subject_trial_list"
+SUBJECT_CHAIN = "group_subject_analyse_subject_glide_figure_synthesize_subject"
 #: seconds a Snakemake run under the Slurm profile may take before it is killed
 RUN_TIMEOUT_S = 420
 
@@ -121,18 +121,19 @@ def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, loc
     assert differing_outputs(local_run.root / "results", wf.root / "results") == []
     assert len(output_files(wf.root / "results")) > 50
     jobs = slurm_jobs(wf)
-    # one Slurm job per subject for its chain (trial list, synthesis, analysis, figure), and
-    # the real subject's trial list alone
-    assert jobs.get(SUBJECT_CHAIN) == 2 and jobs.get("group_subject_trial_list") == 1, jobs
-    assert not any(k.startswith(("rule_trial_list", "rule_synthesize", "rule_analyse", "rule_glide")) for k in jobs), jobs
+    # one Slurm job per subject for its chain (synthesis, analysis, figure); the trial lists
+    # are local
+    assert jobs.get(SUBJECT_CHAIN) == 2, jobs
+    assert not any(k.startswith(("rule_synthesize", "rule_analyse", "rule_glide")) for k in jobs), jobs
     # the simulator's glides and predicted trajectories are Slurm jobs of their own, one per
     # glide (or vowel) and variant
     sim = wf.read_config()["simulator"]
     n_sources = len(sim["sources"])
     assert jobs.get("rule_simulate_glide") == len(sim["glides"]) * n_sources, jobs
     assert jobs.get("rule_simulate_predicted") == len(sim["predicted_vowels"]) * n_sources, jobs
-    # the sub-second rules ran in the main process
-    for local_rule in ("analysis_aggregate", "stats_table1", "provenance", "session_playback", "stimuli_figures"):
+    # the short rules ran in the main process
+    for local_rule in ("analysis_aggregate", "stats_table1", "provenance", "session_playback", "stimuli_figures",
+                       "trial_list", "stimuli", "simulation_calibrate", "simulation_physics"):
         assert f"rule_{local_rule}" not in jobs, jobs
     # Slurm's accounting saw the jobs, charged to the profile's account, all completed
     sacct = subprocess.run(
@@ -166,8 +167,8 @@ def test_without_accounting_the_squeue_status_command_finishes(tmp_path, local_r
     assert "synthetic/recordings/v2/session.wav" in made and len(made) == 10
     differing = [f for f in made if comparable_bytes(wf.root / "results" / f) != comparable_bytes(local_run.root / "results" / f)]
     assert differing == []
-    # one job per synthetic subject: its trial list and session (P01's trial list is not needed)
-    assert slurm_jobs(wf) == {"group_subject_synthesize_subject_trial_list": 2}
+    # one job per synthetic subject: its session (the trial lists are local; P01's is not needed)
+    assert slurm_jobs(wf) == {"group_subject_synthesize_subject": 2}
 
 
 def test_a_wrong_account_stops_the_run_before_any_job_with_the_valid_accounts(tmp_path, local_slurm):
@@ -178,6 +179,6 @@ def test_a_wrong_account_stops_the_run_before_any_job_with_the_valid_accounts(tm
     # a subject's chain is a group job, whose submission error the plugin loses (the run would hang)
     proc = run_snakemake(wf, "--workflow-profile", "profiles/slurm", "stage_synthetic")
     assert proc.returncode == 1, proc.stderr[-3000:]
-    assert "slurm_account 'no_such_account' (asked for by synthesize_subject, trial_list)" in proc.stderr
+    assert "slurm_account 'no_such_account' (asked for by synthesize_subject)" in proc.stderr
     assert f"Your accounts: {ACCOUNT}" in proc.stderr and "profiles/slurm/config.yaml" in proc.stderr
     assert slurm_jobs(wf) == {} and output_files(wf.root / "results") == []

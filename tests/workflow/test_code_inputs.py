@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from modallock.codeinputs import import_closure
+from modallock.codeinputs import _read, import_closure
 
 from ..conftest import PROJECT
 
@@ -213,3 +213,55 @@ def test_editing_design_or_sounds_reruns_exactly_the_rules_whose_scripts_import_
         if module.name == "sounds.py":
             assert "trial_list" not in planned  # the trial lists do not depend on the sound code
         wf.run("stage_stimuli")
+
+
+def _closure_project(root: Path) -> tuple[Path, Path]:
+    """A package with two modules and a script importing one of them."""
+    pkg = root / "src" / "modallock"
+    pkg.mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "a.py").write_text("X = 1\n")
+    (pkg / "b.py").write_text("Y = 2\n")
+    scripts = root / "scripts"
+    scripts.mkdir()
+    (scripts / "run.py").write_text("from modallock import a\n")
+    return root / "src", scripts
+
+
+def test_closure_cache_is_reused_and_follows_a_replaced_module(tmp_path):
+    import os
+    import shutil
+
+    from modallock.codeinputs import ClosureCache
+
+    src, scripts = _closure_project(tmp_path)
+    cache = tmp_path / ".snakemake" / "modallock" / "code_inputs.json"
+    first = ClosureCache(str(scripts), str(src), cache)("run.py")
+    assert [Path(f).name for f in first] == ["__init__.py", "a.py"]
+    assert json.loads(cache.read_text())["closures"]["run.py"] == first
+
+    # the next parse reads the closures from the cache, not the sources
+    stored = json.loads(cache.read_text())
+    stored["closures"]["run.py"] = ["from-the-cache"]
+    cache.write_text(json.dumps(stored))
+    assert ClosureCache(str(scripts), str(src), cache)("run.py") == ["from-the-cache"]
+
+    # a.py replaced by a file with an older mtime (cp -p) that imports b: read again
+    other = tmp_path / "other_a.py"
+    other.write_text("from modallock import b\nX = 1\n")
+    os.utime(other, (1_000_000_000, 1_000_000_000))
+    shutil.copy2(other, src / "modallock" / "a.py")
+    _read.cache_clear()  # a new parse is a new process
+    import_closure.cache_clear()
+    again = ClosureCache(str(scripts), str(src), cache)("run.py")
+    assert [Path(f).name for f in again] == ["__init__.py", "a.py", "b.py"]
+
+
+def test_closure_cache_works_without_a_writable_cache(tmp_path):
+    from modallock.codeinputs import ClosureCache
+
+    src, scripts = _closure_project(tmp_path)
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    closure = ClosureCache(str(scripts), str(src), blocker / "code_inputs.json")("run.py")
+    assert [Path(f).name for f in closure] == ["__init__.py", "a.py"]

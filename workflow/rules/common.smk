@@ -6,7 +6,7 @@ from pathlib import Path
 
 import modallock
 from snakemake.logging import logger
-from modallock.codeinputs import import_closure
+from modallock.codeinputs import ClosureCache
 from modallock.locks import clear_stale_locks
 from modallock.sheets import read_subjects
 
@@ -66,9 +66,14 @@ if Path(modallock.__file__).resolve().parent != (SRC_DIR / "modallock").resolve(
     )
 
 
+_CLOSURES = ClosureCache(
+    str(Path(workflow.basedir, "workflow", "scripts")), str(SRC_DIR), ".snakemake/modallock/code_inputs.json"
+)
+
+
 def script_code(script):
     """A rule's ``code`` input: the package modules its script imports, transitively."""
-    return list(import_closure(str(Path(workflow.basedir, "workflow", "scripts", script)), str(SRC_DIR)))
+    return _CLOSURES(script)
 
 
 def subject_seed_of(subject):
