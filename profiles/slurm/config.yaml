@@ -33,8 +33,9 @@ groups:
   - glide_figure=subject
 
 # Sizes from the benchmark files of a run of the default target (benchmarks/<rule>/*.tsv,
-# max_rss in MB and wall seconds, docs/cluster.md): every job of the default target peaks
-# under 500 MB and 20 s. The requests leave 2x headroom on memory; runtime is in minutes.
+# max_rss in MB and wall seconds, docs/cluster.md): the subjects' jobs peak under 550 MB, the
+# simulator's under 630 MB, every job under 30 s. The requests leave 2x headroom on memory;
+# runtime is in minutes.
 default-resources:
   slurm_partition: "main"
   # slurm_account: "my_project"
@@ -42,12 +43,18 @@ default-resources:
   mem_mb: 1000
   cpus_per_task: 1
 set-resources:
-  # the simulator's glides (numba-compiled 20 µs loop): peak 490 MB, 9 s; the slow glides are
-  # the longest and grow with simulator.glides
+  # the simulator's glides (numba-compiled 20 µs loop): peak 624 MB, 13 s (the interactive
+  # variant's 16 s glide); they grow with simulator.glides
   simulate_glide:
     runtime: 30
+    mem_mb: 1300
   simulate_predicted:
     runtime: 30
-  # Monte Carlo of the Duration Ratio: peak 180 MB, 1.3 s at config.montecarlo's draws
+    mem_mb: 1300
+  # the population of predicted glides: peak 320 MB, 21 s for simulator.population's draws
+  simulation_population:
+    runtime: 30
+    mem_mb: 1300
+  # Monte Carlo of the Duration Ratio: peak 190 MB, 1.5 s at config.montecarlo's draws
   montecarlo_dr:
     runtime: 15

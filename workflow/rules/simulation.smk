@@ -192,6 +192,8 @@ rule simulation_population:
         ),
     log:
         "logs/simulation/population.log",
+    benchmark:
+        "benchmarks/simulation_population/all.tsv"
     conda:
         CONDA_ENV
     params:
