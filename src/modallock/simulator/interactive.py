@@ -86,13 +86,35 @@ def flow_step(u_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin):
     return u if c >= 0.0 else -u
 
 
+@njit(cache=True, inline="always")
+def momentum_step(phi_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin):
+    """Backward-Euler ``(U, I U)`` after one step of ``d(I U)/dt = drive − (R + extra_r) U − K |U| U``.
+
+    ``phi_old = I U`` (kg/m⁴·m³/s = Pa·s) at the start of the step. The momentum form is
+    the unsteady Bernoulli equation integrated through the glottis with ``v = U/(h H)``:
+    ``ρ ∫ ∂v/∂t dx = d(I U)/dt = I U̇ + İ U``; the term ``İ U`` decelerates the flow while
+    the gap closes (``İ > 0``), which ``I U̇`` alone leaves out. Closed glottis: ``(0, 0)``
+    (the air column's momentum is lost at closure).
+    """
+    if d1 <= CLOSURE_FLOOR_M or d2 <= CLOSURE_FLOOR_M:
+        return 0.0, 0.0
+    inertance, resistance, kinetic = wedge_coefficients(d1, d2, c_visc, c_iner, c_kin)
+    b = inertance * inv_dt + resistance + extra_r
+    c = phi_old * inv_dt + drive_pa
+    ac = abs(c)
+    u = 2.0 * ac / (b + np.sqrt(b * b + 4.0 * kinetic * ac))
+    u = u if c >= 0.0 else -u
+    return u, inertance * u
+
+
 @njit(cache=True)
 def rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, u_old, drive_pa, p_c, inv_dt, c_visc, c_iner, c_kin, inv_hh1,
         m00, m01, m10, m11, k00, k01, k10, k11, g, h0, aero_coef, moment_area, k_hertz):
-    """Right-hand side of the folds with the interactive flow (see :func:`.folds.fold_rhs`)."""
+    """Right-hand side of the folds with the interactive flow (see :func:`.folds.fold_rhs`);
+    ``u_old`` is the flow's momentum ``I U`` (Pa·s) at the start of the step."""
     d1 = x2 - x0 + g
     d2 = x3 - x1 + h0
-    u = flow_step(u_old, d1, d2, drive_pa, 0.0, inv_dt, c_visc, c_iner, c_kin)
+    u, _ = momentum_step(u_old, d1, d2, drive_pa, 0.0, inv_dt, c_visc, c_iner, c_kin)
     f1, f2 = glottal_load(d1, d2, u * inv_hh1, p_c, aero_coef, moment_area, k_hertz)
     r0 = -f1 - beta * x4 - p * (k00 * x0 + k01 * x1)
     r1 = -f2 - beta * x5 - p * (k10 * x0 + k11 * x1)
@@ -184,13 +206,18 @@ def run_loop(x, u, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_
     inv_dt = 1.0 / dt
     beta = beta_const if zeta_factor <= 0.0 else zeta_factor * np.sqrt(p_steps[0])
     free0, _, gain0 = modal_free(y, modal)  # gain0 is constant; free0 is updated in the tract pass
+    d1 = x[2] - x[0] + g
+    d2 = x[3] - x[1] + h0
+    phi = 0.0  # the flow's momentum I U at the initial openings
+    if d1 > CLOSURE_FLOOR_M and d2 > CLOSURE_FLOOR_M:
+        phi = wedge_coefficients(d1, d2, c_visc, c_iner, c_kin)[0] * u
     for n in range(n_steps):
         if zeta_factor > 0.0 and n % n_update == 0:
             beta = zeta_factor * np.sqrt(p_steps[n])
         p_c = rho * pi0 if feedback else 0.0
         p0 = p_steps[n]
         p1 = p_steps[n + 1]
-        rk4(x, p0, 0.5 * (p0 + p1), p1, beta, u, p_c, p_sub, dt, mi, kk, c_visc, c_iner, c_kin, inv_hh1,
+        rk4(x, p0, 0.5 * (p0 + p1), p1, beta, phi, p_c, p_sub, dt, mi, kk, c_visc, c_iner, c_kin, inv_hh1,
             g, h0, aero_coef, moment_area, k_hertz)
         d1 = x[2] - x[0] + g
         d2 = x[3] - x[1] + h0
@@ -201,7 +228,7 @@ def run_loop(x, u, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_
         else:
             drive = p_sub
             extra = 0.0
-        u_new = flow_step(u, d1, d2, drive, extra, inv_dt, c_visc, c_iner, c_kin)
+        u_new, phi = momentum_step(phi, d1, d2, drive, extra, inv_dt, c_visc, c_iner, c_kin)
         v_sum = (u + u_new) * inv_hh1
         # the tract step with this input, and the free response of Π(0) for the next step
         pi0, pil, free0 = modal_step_free(y, v_sum, modal)

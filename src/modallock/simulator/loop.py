@@ -153,7 +153,7 @@ def _flush_stale_cache() -> None:
 
     kernels = (run_loop, folds.rk4_step, folds.fold_rhs, flow.flow_velocity, flow.flow_velocity_open,
                flow.glottal_load, flow.open_load, flow.f1_shape, tract.cn_step, tract.modal_step,
-               interactive.run_loop, interactive.rk4, interactive.rhs, interactive.flow_step,
+               interactive.run_loop, interactive.rk4, interactive.rhs, interactive.flow_step, interactive.momentum_step,
                interactive.wedge_coefficients, interactive.modal_free, interactive.modal_step_free)
     try:
         stamp = Path(run_loop._cache.cache_path) / "run_loop.sources"
