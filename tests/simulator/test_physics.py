@@ -100,6 +100,39 @@ def test_interactive_flow_through_a_fixed_opening_is_the_root_of_the_steady_bala
     assert np.sqrt(p_sub / kinetic) / (h * d1) == pytest.approx(physics.bernoulli_limit(p_sub, rho) / np.sqrt(kt))
 
 
+def test_momentum_form_conserves_i_u_without_drive_and_loss_and_matches_the_fixed_form_on_a_rigid_opening():
+    """d(I U)/dt = 0 (no drive, no loss): the momentum I U is carried over exactly while the
+    wedge narrows, so U grows as 1/I; on a rigid opening the momentum form is the fixed one."""
+    rho, length, h = 1.2, 5e-3, 0.012
+    ci = rho * length / h
+    d1_old, d1_new, d2 = 0.3e-3, 0.2e-3, 1.0e-3
+    i_old = interactive.wedge_coefficients(d1_old, d2, 0.0, ci, 0.0)[0]
+    i_new = interactive.wedge_coefficients(d1_new, d2, 0.0, ci, 0.0)[0]
+    u_old = 1e-4
+    u, phi = interactive.momentum_step(i_old * u_old, d1_new, d2, 0.0, 0.0, 5e4, 0.0, ci, 0.0)
+    assert phi == pytest.approx(i_old * u_old, rel=1e-12)
+    assert u == pytest.approx(u_old * i_old / i_new, rel=1e-12) and u < u_old  # the narrower gap has more inertance
+    cv, ck = 6 * 1.85e-5 * length / h, 0.5 * 1.37 * rho / h**2
+    i_r = interactive.wedge_coefficients(d1_old, d2, cv, ci, ck)[0]
+    u_fixed = interactive.flow_step(u_old, d1_old, d2, 700.0, 3e5, 5e4, cv, ci, ck)
+    u_mom, _ = interactive.momentum_step(i_r * u_old, d1_old, d2, 700.0, 3e5, 5e4, cv, ci, ck)
+    assert u_mom == pytest.approx(u_fixed, rel=1e-12)
+    assert interactive.momentum_step(1e-6, -1e-5, d2, 610.0, 0.0, 5e4, cv, ci, ck) == (0.0, 0.0)
+
+
+def test_exit_velocity_limit_uses_the_pressure_driving_the_flow_at_each_instant():
+    """A steady jet with k_t = 1 under p_sub − p_c reaches exactly sqrt(2 (p_sub − p_c)/ρ);
+    a negative p_c adds to the drive, a positive one is not counted."""
+    rho, p_sub = 1.2, 600.0
+    p_c = np.array([-400.0, 0.0, 300.0])
+    v = np.sqrt(2 * (p_sub - p_c) / rho)  # the loss-free jets of these drives
+    assert physics.driven_velocity_ratio(v[:2], p_c[:2], p_sub, rho) == pytest.approx(1.0, rel=1e-12)
+    # at p_c = +300 Pa the jet is slower than the p_sub limit: the ratio is v / sqrt(2 p_sub/ρ)
+    assert physics.driven_velocity_ratio(v[2:], p_c[2:], p_sub, rho) == pytest.approx(np.sqrt(0.5), rel=1e-12)
+    # ignoring p_c (a source that does not see it) gives the p_sub limit: 1000/600 of the drive
+    assert physics.driven_velocity_ratio(v[:1], np.zeros(1), p_sub, rho) == pytest.approx(np.sqrt(1000 / 600))
+
+
 def test_closed_glottis_passes_no_flow():
     assert interactive.flow_step(1e-4, -1e-5, 1e-3, 610.0, 0.0, 5e4, 1e-8, 0.5, 4.0) == 0.0
 
