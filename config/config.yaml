@@ -532,6 +532,11 @@ simulator:
     # h·H1·v_o enters the tract (the paper's Ψ_s(0) = −v_o when A(0) = h·H1); false: κ = 1
     # literally. RECONSTRUCTION: true conserves the volume flow between glottis and tract.
     inlet_volume_flow_matched: true
+    # Yielding-wall loss (tract.py: with_wall_loss): a mass-dominated wall adds to a
+    # resonance at f the decay rate ½ (f_w/f)² r_w/m_w, f_w the closed-tract resonance and
+    # r_w/m_w the wall's resistance over its mass per unit area (1/s). 0: the paper's
+    # lossless horn, θ its only loss (the paper variant; see variants.interactive).
+    wall: {closed_tract_resonance_hz: 180.0, resistance_over_mass_s: 0.0}
     # Area functions (src/modallock/data/area_functions/SOURCES.md). "oe" is the named
     # STAND-IN for the paper's [ø:] (Hannukainen et al. 2007, not public): Maeda's [oe]
     # (male, 19 cm) with every length times 0.80726 (15.34 cm), which puts its lowest
@@ -698,15 +703,26 @@ simulator:
         h0_mm: 1.0
         hertz_n_m1_5: 1.0e+6
       tract:
+        # Yielding walls (the paper's horn is lossless): wall mass 1.5 g/cm² and resistance
+        # 1600 dyn·s/cm³ per unit area (Sondhi & Schroeter 1987, IEEE Trans. ASSP 35:955,
+        # after the soft-tissue measurements of Ishizaka, French & Flanagan 1975, JASA
+        # 57:1193), r_w/m_w = 1067 1/s, and the closed-tract resonance 180 Hz of Fant (1972,
+        # STL-QPSR 13(4):28). They add 0.5 (180/f)² 1067/π Hz to the bandwidth of a resonance
+        # at f: 56 Hz to F1 of [i] (312 Hz; 77 Hz in all with θ), 13 Hz to [ø:]'s (647 Hz;
+        # 72 Hz), 8 Hz to [ɑ]'s (815 Hz; 102 Hz) -- the rise of the closed-glottis F1
+        # bandwidth towards low F1 that Fujimura & Lindqvist (1971) measured.
+        wall: {closed_tract_resonance_hz: 180.0, resistance_over_mass_s: 1067.0}
         # Measured areas at their own scale: Maeda's [oe] with area_scale 1 (A(0) = 2.3 cm²),
         # its length scaled for F1 = 647 Hz as in the paper variant; Story's [i], [ɑ] as shipped.
         vowels:
           oe: {file: maeda_oe.csv, length_scale: 0.80726, area_scale: 1.0, standin_for: "[ø:] of the paper (F1 = 647 Hz)"}
-      # RECONSTRUCTION: damping ratio 0.02, constant along the glide (β set every 100 ms
-      # from P). In the scan ζ = 0.05 oscillates (at 610 Pa) only at P = 2 (f0 ≈ 280 Hz)
-      # of P = 2, 6, 12 and ζ = 0.1 (Ishizaka & Flanagan's open-phase value) nowhere;
-      # 0.02 is within the limit 0.2.
-      damping: {mode: damping_ratio, damping_ratio: 0.02, update_s: 0.1, beta_kg_s: 0.005}
+      # RECONSTRUCTION: damping ratio 0.03, constant along the glide (β set every 100 ms
+      # from P), within the limit 0.2 and below Ishizaka & Flanagan's (1972) 0.1–0.6. With
+      # the momentum form of the flow and the wall loss, 0.02 left the rising [i] and the [ɑ]
+      # glides chaotic (f0 moved by 2–60 Hz by a 1e-9 change) with fold overlaps of 0.10–0.11
+      # mm on [ɑ]; 0.03 removes that on every glide but [ɑ] (perf/simulator_interactive_glides.py,
+      # docs/simulator-physics.md); 0.04–0.05 silence the [ø:] glides above f̃0 ≈ 400 Hz.
+      damping: {mode: damping_ratio, damping_ratio: 0.03, update_s: 0.1, beta_kg_s: 0.005}
   # VocalTractLab 2.4 as an independent peer of the simulator (rules at the
   # end of workflow/rules/simulation.smk, target simulation_vtl, optional extra "peer").
   # VTL (Birkholz, vocaltractlab.de; API 2.4.2 in PyPI vocaltractlab-cython 0.0.16) couples

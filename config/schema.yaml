@@ -504,6 +504,13 @@ properties:
         properties:
           lip_resistance_theta: {type: number, exclusiveMinimum: 0}
           inlet_volume_flow_matched: {type: boolean}
+          wall:
+            type: object
+            additionalProperties: false
+            required: [closed_tract_resonance_hz, resistance_over_mass_s]
+            properties:
+              closed_tract_resonance_hz: {type: number, minimum: 0, maximum: 1000}
+              resistance_over_mass_s: {type: number, minimum: 0, maximum: 1.0e+5}
           vowels:
             type: object
             minProperties: 1

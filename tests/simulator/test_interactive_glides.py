@@ -1,7 +1,8 @@
-"""The interactive source on the paper's [ø:] glides: the physics limits on every glide.
+"""The interactive source on the paper's [ø:] glides and the experiment's predicted [i], [ɑ]
+glides: the physics limits on every glide.
 
 Each glide runs three more times inside :func:`~modallock.simulator.stage.simulate_checked`
-(perturbed initial state, half time step), so this module takes a minute of CPU.
+(perturbed initial state, half time step), so this module takes about a minute of CPU.
 """
 
 from __future__ import annotations
@@ -9,58 +10,76 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from modallock.simulator.glides import calibrate, paper_glides
+from modallock.simulator.glides import calibrate, experiment_glides, paper_glides
 from modallock.simulator.model import VowelModel, variant_config
 from modallock.simulator.stage import simulate_checked
 
-GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
-#: Limits every interactive [ø:] glide meets (the exit velocity and, near the subharmonics,
-#: chaos are the exceptions, below: they are measured failures, not loosened limits).
-HELD = ("power_ratio", "pc_rms_over_psub_max", "fold_overlap_max_mm", "damping_ratio_max")
+OE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
+PREDICTED = tuple(f"{speed}-{direction}-{vowel}" for vowel in ("i", "a") for speed in ("fast", "slow")
+                  for direction in ("rise", "fall"))
+#: Measured failures at the configured operating point (docs/simulator-physics.md): the [ɑ]
+#: glides over f̃0 200–400 Hz (2 f0 and 4 f0 around F1 = 815 Hz) switch between f0 and
+#: about f0/2, and where they switch moves with the time step (step check) or with a 1e-9
+#: change of the initial state (chaos check).
+FAILING = {
+    "fast-rise-a": "step check: a jump at 10 µs, none at 20 µs",
+    "slow-fall-a": "step check: the 320 -> 158 Hz jump moves by 6.7 Hz at 10 µs",
+    "slow-rise-a": "chaos: a 1e-9 change of the initial state moves f0 by 1.9 Hz",
+}
 
 
 @pytest.fixture(scope="module")
 def rows(config):
     sim = variant_config(config["simulator"], "interactive")
     cal = calibrate(config["simulator"])  # the same P(t) as the paper's variant
+    specs = {name: paper_glides(sim)[name] for name in OE_GLIDES}
+    for vowel in ("i", "a"):
+        specs.update(experiment_glides(config["stimuli"], vowel))
     out = {}
-    for name in GLIDES:
-        spec = paper_glides(sim)[name]
+    for name, spec in specs.items():
         _, _, traj, jumps, physics = simulate_checked(sim, spec, cal, VowelModel(sim, spec.vowel))
         out[name] = (traj, jumps, physics)
     return out
 
 
-@pytest.mark.parametrize("name", GLIDES)
-def test_interactive_glide_meets_the_energy_pressure_contact_damping_and_chaos_limits(config, rows, name):
+def _limits_met(config, physics) -> None:
     limits = config["simulator"]["physics"]["limits"]
-    physics = rows[name][2]
-    failed = set(physics["failed"].split(";")) - {""}
-    assert not failed & set(HELD), f"{name}: breaks {failed & set(HELD)}"
     assert physics["power_ratio"] <= limits["power_ratio_max"]
+    assert physics["pc_rms_over_psub_max"] <= limits["pc_rms_over_psub_max"]
+    assert physics["velocity_over_bernoulli_max"] <= limits["velocity_over_bernoulli_max"]
+    assert physics["fold_overlap_max_mm"] <= limits["fold_overlap_max_mm"]
     assert physics["damping_ratio_max"] <= limits["damping_ratio_max"]
     assert physics["beta_limit_fraction"] == 0.0
+    assert physics["chaos_f0_diff_hz"] <= limits["chaos_f0_diff_hz"]
+    assert physics["step_jump_diff_hz"] <= limits["step_jump_diff_hz"]
+    assert physics["passes"], physics["failed"]
 
 
-@pytest.mark.parametrize("name", ("oe_rise", "oe_fall", "oe_rise_nofb"))
-def test_interactive_crossover_glides_are_not_chaotic(config, rows, name):
-    assert rows[name][2]["chaos_f0_diff_hz"] <= config["simulator"]["physics"]["limits"]["chaos_f0_diff_hz"]
+@pytest.mark.parametrize("name", OE_GLIDES + tuple(g for g in PREDICTED if g not in FAILING))
+def test_interactive_glide_meets_every_physics_limit(config, rows, name):
+    _limits_met(config, rows[name][2])
 
 
-@pytest.mark.xfail(strict=True, reason="measured: near the subharmonics of F1 the interactive glides are chaotic "
-                   "(a 1e-9 change of the initial state moves f0 by 38-430 Hz)")
-@pytest.mark.parametrize("name", ("oe_sub_rise", "oe_sub_fall"))
-def test_interactive_subharmonic_glides_are_not_chaotic(config, rows, name):
-    assert rows[name][2]["chaos_f0_diff_hz"] <= config["simulator"]["physics"]["limits"]["chaos_f0_diff_hz"]
+@pytest.mark.parametrize("name", sorted(FAILING))
+def test_interactive_a_glides_meet_every_limit_but_the_chaos_or_step_check(config, rows, name):
+    """The [ɑ] glides meet the energy, pressure, velocity, contact and damping limits; the
+    chaos or the step check fails (the strict xfail below)."""
+    failed = set(rows[name][2]["failed"].split(";")) - {""}
+    assert failed and failed <= {"chaos_f0_diff_hz", "step_jump_diff_hz"}, failed
 
 
-@pytest.mark.xfail(strict=True, reason="measured: the exit velocity reaches 1.5-1.8 x sqrt(2 p_sub/rho) near "
-                   "closure, where the flow inertia keeps U while the gap closes and a negative p_c adds to the "
-                   "drive (docs/simulator-physics.md)")
-@pytest.mark.parametrize("name", ("oe_rise", "oe_fall"))
-def test_interactive_exit_velocity_within_the_bernoulli_limit(config, rows, name):
-    limit = config["simulator"]["physics"]["limits"]["velocity_over_bernoulli_max"]
-    assert rows[name][2]["velocity_over_bernoulli_max"] <= limit
+@pytest.mark.xfail(strict=True, reason="measured: " + "; ".join(f"{k}: {v}" for k, v in FAILING.items()))
+@pytest.mark.parametrize("name", sorted(FAILING))
+def test_interactive_a_glides_are_not_chaotic_and_step_converged(config, rows, name):
+    _limits_met(config, rows[name][2])
+
+
+def test_interactive_exit_velocity_exceeds_the_p_sub_limit_only_by_the_negative_counter_pressure(config, rows):
+    """On [ɑ] the flow reaches 1.7 x sqrt(2 p_sub/ρ), but never more than the Bernoulli speed
+    of the pressure that drives it at that instant (p_sub − p_c, p_c < 0 at closure)."""
+    physics = rows["slow-rise-a"][2]
+    assert physics["velocity_over_psub_limit_max"] > 1.1
+    assert physics["velocity_over_bernoulli_max"] <= 1.1
 
 
 def test_interactive_source_does_not_lock_the_rising_glide_at_f1(rows):

@@ -116,3 +116,32 @@ def test_modal_form_refuses_the_closed_lossless_tract(config):
     fem = assemble(load_vowel(config["simulator"], "oe"), 100, C)
     with pytest.raises(ValueError, match="not diagonalisable"):
         modal_crank_nicolson(crank_nicolson(fem, np.inf, 2e-5), fem.n_nodes)
+
+
+def test_wall_loss_adds_its_bandwidth_at_the_modes_frequency_and_leaves_the_paper_tract_alone(config):
+    """The free decay of F1 through the wall-damped modal map: its frequency is kept and its
+    bandwidth grows by exactly σ(F1)/π = ½ (f_w/F1)² (r_w/m_w) / π; the paper variant's map
+    (resistance_over_mass_s = 0) is the lossless-wall map, bit for bit."""
+    from modallock.simulator.model import variant_config
+    from modallock.simulator.tract import wall_decay_rate
+
+    paper = VowelModel(config["simulator"], "i")
+    inter = VowelModel(variant_config(config["simulator"], "interactive"), "i")
+    plain = modal_crank_nicolson(paper.cn, paper.fem.n_nodes)
+    assert np.array_equal(paper.modal.table, plain.table)
+    f_w, rm = inter.wall["closed_tract_resonance_hz"], inter.wall["resistance_over_mass_s"]
+    assert rm > 0
+    lam0 = plain.table[0] + 1j * plain.table[1]
+    lam1 = inter.modal.table[0] + 1j * inter.modal.table[1]
+    k = int(np.argmin(np.where(plain.table[1] > 0, np.abs(np.angle(lam0)), np.inf)))  # F1's pair
+    f1 = 2 / paper.dt * np.tan(0.5 * np.angle(lam0[k])) / (2 * np.pi)
+    assert f1 == pytest.approx(paper.f1_hz, rel=1e-3)
+    assert np.angle(lam1[k]) == pytest.approx(np.angle(lam0[k]), rel=1e-12)
+    # decay rates from the eigenvalues' moduli over one step
+    sigma = -(np.log(abs(lam1[k])) - np.log(abs(lam0[k]))) / paper.dt
+    assert sigma == pytest.approx(0.5 * (f_w / f1) ** 2 * rm, rel=1e-9)
+    assert float(wall_decay_rate(np.array([f1]), f_w, rm)[0]) == pytest.approx(sigma, rel=1e-9)
+    # the reported bandwidth: lip loss plus the wall's σ/π (56 Hz for [i] with the configured walls)
+    b_paper, b_inter = paper.formants(1)[1][0], inter.formants(1)[1][0]
+    assert b_inter - b_paper == pytest.approx(sigma / np.pi, rel=1e-3)
+    assert 50.0 < b_inter - b_paper < 62.0

@@ -20,7 +20,7 @@ from . import interactive
 from .controls import DampingController
 from .folds import FoldParameters
 from .tract import (AreaFunction, TractFEM, assemble, crank_nicolson, modal_crank_nicolson, read_area_function,
-                    resonances)
+                    resonances, wall_decay_rate, with_wall_loss)
 
 AREA_DIR = Path(str(resources.files("modallock"))) / "data" / "area_functions"
 
@@ -192,6 +192,11 @@ class VowelModel:
                            if sim_cfg["tract"]["inlet_volume_flow_matched"] else 1.0)
         self.cn = crank_nicolson(self.fem, self.theta, self.dt, self.inlet_gain)
         self.modal = modal_crank_nicolson(self.cn, self.fem.n_nodes)  # the same map, diagonalised
+        #: Yielding-wall loss (simulator.tract.wall); resistance_over_mass_s = 0 is the paper's lossless wall.
+        self.wall = dict(sim_cfg["tract"].get("wall") or {"closed_tract_resonance_hz": 0.0, "resistance_over_mass_s": 0.0})
+        if self.wall["resistance_over_mass_s"] > 0.0:
+            self.modal = with_wall_loss(self.modal, float(self.wall["closed_tract_resonance_hz"]),
+                                        float(self.wall["resistance_over_mass_s"]))
         self.controller = DampingController.from_config(sim_cfg["damping_controller"])
         if self.source == "interactive":
             from .physics import modal_damping
@@ -206,8 +211,12 @@ class VowelModel:
         self.pressure_limit = float(st["pressure_limit_pa"])
 
     def formants(self, n: int = 3) -> tuple[np.ndarray, np.ndarray]:
-        """Resonances and bandwidths (Hz) of the tract with its lip resistance (F1 first)."""
-        return resonances(self.fem, self.theta, n)
+        """Resonances and bandwidths (Hz) of the tract with its lip resistance (F1 first);
+        the bandwidths include the wall loss ``σ(f)/π`` of ``simulator.tract.wall``."""
+        freq, bw = resonances(self.fem, self.theta, n)
+        wall = wall_decay_rate(freq, float(self.wall["closed_tract_resonance_hz"]),
+                               float(self.wall["resistance_over_mass_s"])) / np.pi
+        return freq, bw + wall
 
     @property
     def f1_hz(self) -> float:

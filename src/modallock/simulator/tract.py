@@ -484,6 +484,43 @@ def modal_crank_nicolson(cn: CrankNicolson, n_nodes: int) -> ModalCrankNicolson:
     return ModalCrankNicolson(np.ascontiguousarray(table), vec, inv, factor, cn.dt)
 
 
+def wall_decay_rate(freq_hz: np.ndarray, closed_tract_resonance_hz: float, resistance_over_mass_s: float) -> np.ndarray:
+    """Decay rate σ (1/s) that yielding walls add to a tract resonance at ``freq_hz`` (Hz).
+
+    A mass-dominated wall (mass ``m_w`` and resistance ``r_w`` per unit area; Ishizaka,
+    French & Flanagan 1975, JASA 57:1193) admits a volume velocity ``W p / Z_w`` per unit
+    length; at a resonance well above the closed-tract resonance ``f_w`` (where the wall
+    mass and the air's compliance resonate, Fant 1972) its conductance
+    ``r_w / (ω m_w)²`` gives the mode the decay rate ``σ = ½ (f_w/f)² r_w/m_w``, i.e. a
+    bandwidth ``σ/π`` that falls as ``1/f²`` (large for F1 of close vowels, small above).
+    """
+    f = np.asarray(freq_hz, float)
+    return np.where(f > 0.0, 0.5 * (closed_tract_resonance_hz / np.maximum(f, 1e-30)) ** 2 * resistance_over_mass_s,
+                    0.0)
+
+
+def with_wall_loss(modal: "ModalCrankNicolson", closed_tract_resonance_hz: float,
+                   resistance_over_mass_s: float) -> "ModalCrankNicolson":
+    """The modal map with the yielding-wall loss of :func:`wall_decay_rate` on every mode.
+
+    Each oscillating mode's eigenvalue ``λ`` of the Crank–Nicolson map is multiplied by
+    ``exp(−σ(f) dt)``, ``f`` the mode's frequency (``ω = (2/dt) tan(arg λ / 2)``, the
+    frequency the trapezoidal rule maps to ``arg λ``): its frequency is kept and its
+    bandwidth grows by ``σ/π``. A modal damping, because the wall's ``1/f²`` law is the
+    response of a wall mass, which a damping matrix on the potential alone cannot give;
+    the input and output weights (the mode shapes) are those of the lossless-wall tract.
+    Real modes (the rigid potential) are unchanged.
+    """
+    table = modal.table.copy()
+    lam = table[0] + 1j * table[1]
+    omega = 2.0 / modal.dt * np.tan(0.5 * np.abs(np.angle(lam)))
+    sigma = np.where(table[1] > 0.0, wall_decay_rate(omega / (2 * np.pi), closed_tract_resonance_hz,
+                                                     resistance_over_mass_s), 0.0)
+    lam = lam * np.exp(-sigma * modal.dt)
+    table[0], table[1] = lam.real, lam.imag
+    return ModalCrankNicolson(np.ascontiguousarray(table), modal.vectors, modal.inverse, modal.factor, modal.dt)
+
+
 @njit(cache=True, fastmath=SAFE_FASTMATH)
 def modal_step(y, u, table):
     """One Crank–Nicolson step in modal coordinates, in place; returns ``(Π(0), Π(ℓ))``.
