@@ -697,10 +697,12 @@ simulator:
       folds:
         # RECONSTRUCTION, chosen so that the model self-oscillates at all (a scan of
         # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}:
-        # perf/simulator_interactive_scan.py): a glottis of 1 mm at the trachea end
+        # perf/simulator_interactive_scan.py): a glottis of 1.2 mm at the trachea end
         # (6 mm: no oscillation at any ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
-        # coefficient 1e6 N/m^1.5 keeps the fold overlap below 0.1 mm (1e3: 0.65 mm).
-        h0_mm: 1.0
+        # coefficient 1e6 N/m^1.5 keeps the fold overlap near 0.1 mm (1e3: 0.65 mm). With the
+        # wall loss and ζ = 0.03, H0 = 1.2 mm is where the most glides meet every physics
+        # limit (15 of 16; 1.0 mm: 13, 1.1: 14, 1.3: 11, 1.4: 12; perf/simulator_interactive_glides.py).
+        h0_mm: 1.2
         hertz_n_m1_5: 1.0e+6
       tract:
         # Yielding walls (the paper's horn is lossless): wall mass 1.5 g/cm² and resistance

@@ -17,15 +17,11 @@ from modallock.simulator.stage import simulate_checked
 OE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
 PREDICTED = tuple(f"{speed}-{direction}-{vowel}" for vowel in ("i", "a") for speed in ("fast", "slow")
                   for direction in ("rise", "fall"))
-#: Measured failures at the configured operating point (docs/simulator-physics.md): the [ɑ]
-#: glides over f̃0 200–400 Hz (2 f0 and 4 f0 around F1 = 815 Hz) switch between f0 and
-#: about f0/2, and where they switch moves with the time step (step check) or with a 1e-9
-#: change of the initial state (chaos check).
-FAILING = {
-    "fast-rise-a": "step check: a jump at 10 µs, none at 20 µs",
-    "slow-fall-a": "step check: the 320 -> 158 Hz jump moves by 6.7 Hz at 10 µs",
-    "slow-rise-a": "chaos: a 1e-9 change of the initial state moves f0 by 1.9 Hz",
-}
+#: Measured failures at the configured operating point (docs/simulator-physics.md): on the
+#: fast falling [ɑ] glide the folds pass through each other by 0.1003 mm, 0.3 % beyond the
+#: limit of 0.1 mm (the [ɑ] glides reach 0.096-0.100 mm: the narrow epilarynx of Story's [ɑ],
+#: A(0) = 0.2 cm², gives the strongest counter pressure and the hardest closure).
+FAILING = {"fast-fall-a": "fold overlap 0.1003 mm (limit 0.1 mm)"}
 
 
 @pytest.fixture(scope="module")
@@ -61,16 +57,15 @@ def test_interactive_glide_meets_every_physics_limit(config, rows, name):
 
 
 @pytest.mark.parametrize("name", sorted(FAILING))
-def test_interactive_a_glides_meet_every_limit_but_the_chaos_or_step_check(config, rows, name):
-    """The [ɑ] glides meet the energy, pressure, velocity, contact and damping limits; the
-    chaos or the step check fails (the strict xfail below)."""
-    failed = set(rows[name][2]["failed"].split(";")) - {""}
-    assert failed and failed <= {"chaos_f0_diff_hz", "step_jump_diff_hz"}, failed
+def test_failing_glides_meet_every_limit_but_the_fold_overlap_and_miss_it_narrowly(config, rows, name):
+    physics = rows[name][2]
+    assert physics["failed"] == "fold_overlap_max_mm"
+    assert physics["fold_overlap_max_mm"] < 1.01 * config["simulator"]["physics"]["limits"]["fold_overlap_max_mm"]
 
 
 @pytest.mark.xfail(strict=True, reason="measured: " + "; ".join(f"{k}: {v}" for k, v in FAILING.items()))
 @pytest.mark.parametrize("name", sorted(FAILING))
-def test_interactive_a_glides_are_not_chaotic_and_step_converged(config, rows, name):
+def test_failing_glides_meet_every_limit(config, rows, name):
     _limits_met(config, rows[name][2])
 
 
