@@ -1,0 +1,47 @@
+"""The physics limits on the population draws of the interactive variant (population.py).
+
+Runs the experiment's eight glides of the first ``--draws`` draws of
+``simulator.population`` (each draw: both tracts' lengths scaled for F1 of [i], its own
+p_sub) through :func:`modallock.simulator.stage.simulate_checked` and prints one line per
+glide with the broken limits, then how many glides pass.
+
+    python perf/simulator_population_physics.py --draws 5
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from modallock.config import load_config
+from modallock.simulator.glides import calibrate, experiment_glides
+from modallock.simulator.model import VowelModel, deep_merge, load_vowel, variant_config
+from modallock.simulator.population import draws
+from modallock.simulator.stage import simulate_checked
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--draws", type=int, default=5)
+    args = ap.parse_args()
+    cfg = load_config()
+    sim = variant_config(cfg["simulator"], "interactive")
+    cal = calibrate(cfg["simulator"])
+    table = draws(sim["population"], VowelModel(sim, "i").f1_hz).head(args.draws)
+    n = n_pass = 0
+    for d in table.itertuples(index=False):
+        s = deep_merge(sim, {"flow": {"subglottal_pressure_pa": float(d.p_sub_pa)}})
+        for vowel in ("i", "a"):
+            model = VowelModel(s, vowel, area=load_vowel(s, vowel).scaled(float(d.length_scale)))
+            for name, spec in experiment_glides(cfg["stimuli"], vowel).items():
+                ph = simulate_checked(s, spec, cal, model)[4]
+                n += 1
+                n_pass += bool(ph["passes"])
+                print(f"draw {d.draw} F1[i] {d.f1_i_hz:.0f} p_sub {d.p_sub_pa:.0f} {name:12s} F1 {model.f1_hz:4.0f} "
+                      f"pc {ph['pc_rms_over_psub_max']:.2f} v {ph['velocity_over_bernoulli_max']:.2f} "
+                      f"ov {ph['fold_overlap_max_mm']:.3f} chaos {ph['chaos_f0_diff_hz']:.1f} "
+                      f"step {ph['step_jump_diff_hz']:.1f} | {ph['failed'] or 'PASS'}", flush=True)
+    print(f"passes {n_pass}/{n}")
+
+
+if __name__ == "__main__":
+    main()
