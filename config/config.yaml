@@ -723,7 +723,7 @@ simulator:
       # the momentum form of the flow and the wall loss, 0.02 left the rising [i] and the [ɑ]
       # glides chaotic (f0 moved by 2–60 Hz by a 1e-9 change) with fold overlaps of 0.10–0.11
       # mm on [ɑ]; with 0.03 (and H0 = 1.2 mm) 15 of the 16 glides meet every limit (0.025:
-      # 12, 0.032: 14, 0.035: 14; 0.04–0.05 also silence the [ø:] glides above f̃0 ≈ 400 Hz;
+      # 12, 0.032: 14; at H0 = 1 mm 0.035: 14; 0.04–0.05 also silence the [ø:] glides above f̃0 ≈ 400 Hz;
       # perf/simulator_interactive_glides.py, docs/simulator-physics.md).
       damping: {mode: damping_ratio, damping_ratio: 0.03, update_s: 0.1, beta_kg_s: 0.005}
   # VocalTractLab 2.4 as an independent peer of the simulator (rules at the
