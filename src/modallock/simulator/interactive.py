@@ -6,7 +6,7 @@ glottis is driven by the *transglottal* pressure ``p_sub − p_c`` against the k
 (Bernoulli) loss, the viscous (Hagen–Poiseuille) loss and the inertance of the air in
 the glottis::
 
-    I(ΔW) U̇ = p_sub − p_c − R(ΔW) U − K(ΔW) |U| U,
+    d(I(ΔW) U)/dt = p_sub − p_c − R(ΔW) U − K(ΔW) |U| U,
 
 over the paper's wedge (gap ``H(x)`` linear from ``ΔW2`` at x = 0 to ``ΔW1`` at x = L,
 channel width h):
@@ -16,6 +16,10 @@ channel width h):
 * ``K = k_t ρ / (2 h² ΔW_min²)``, ``k_t`` the transglottal pressure coefficient of the
   kinetic loss at the narrowest gap (Ishizaka & Flanagan: entrance loss 0.37, no
   pressure recovery: 1.37).
+
+The inertance term is the unsteady Bernoulli equation integrated through the wedge,
+``ρ ∫ ∂v/∂t dx`` with ``v = U/(h H(x, t))``, i.e. the momentum form ``d(I U)/dt`` (see
+:func:`momentum_step`): the loop carries ``I U`` from step to step.
 
 The counter pressure enters the flow, so the glottis is a source with a finite, flow-
 dependent impedance instead of a stiff volume-velocity source: the tract can take from
