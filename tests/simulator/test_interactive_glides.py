@@ -17,11 +17,20 @@ from modallock.simulator.stage import simulate_checked
 OE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
 PREDICTED = tuple(f"{speed}-{direction}-{vowel}" for vowel in ("i", "a") for speed in ("fast", "slow")
                   for direction in ("rise", "fall"))
-#: Measured failures at the configured operating point (docs/simulator-physics.md): on the
-#: fast falling [ɑ] glide the folds pass through each other by 0.1003 mm, 0.3 % beyond the
-#: limit of 0.1 mm (the [ɑ] glides reach 0.096-0.100 mm: the narrow epilarynx of Story's [ɑ],
-#: A(0) = 0.2 cm², gives the strongest counter pressure and the hardest closure).
-FAILING = {"fast-fall-a": "fold overlap 0.1003 mm (limit 0.1 mm)"}
+#: Measured failures at the configured operating point (docs/simulator-physics.md,
+#: ``python perf/simulator_interactive_glides.py``): the exit velocity over sqrt(2 p_sub/ρ)
+#: on every glide that closes (the narrow epilarynx pulls p_c below zero at closure, and
+#: the air moves faster than p_sub alone can drive it); on the fast falling [ɑ] glide also
+#: the fold overlap (0.1003 mm against 0.1 mm).
+FAILING = {
+    "oe_sub_rise": "exit velocity 1.23 x sqrt(2 p_sub/rho)",
+    "oe_sub_fall": "exit velocity 1.15 x",
+    "fast-rise-i": "exit velocity 1.15 x", "slow-rise-i": "exit velocity 1.15 x",
+    "fast-fall-i": "exit velocity 1.14 x", "slow-fall-i": "exit velocity 1.14 x",
+    "fast-rise-a": "exit velocity 1.87 x", "slow-rise-a": "exit velocity 1.86 x",
+    "slow-fall-a": "exit velocity 1.82 x",
+    "fast-fall-a": "exit velocity 1.87 x; fold overlap 0.1003 mm (limit 0.1 mm)",
+}
 
 
 @pytest.fixture(scope="module")
@@ -51,30 +60,29 @@ def _limits_met(config, physics) -> None:
     assert physics["passes"], physics["failed"]
 
 
-@pytest.mark.parametrize("name", OE_GLIDES + tuple(g for g in PREDICTED if g not in FAILING))
+@pytest.mark.parametrize("name", tuple(g for g in OE_GLIDES + PREDICTED if g not in FAILING))
 def test_interactive_glide_meets_every_physics_limit(config, rows, name):
     _limits_met(config, rows[name][2])
 
 
 @pytest.mark.parametrize("name", sorted(FAILING))
-def test_failing_glides_meet_every_limit_but_the_fold_overlap_and_miss_it_narrowly(config, rows, name):
+def test_failing_glides_break_the_velocity_limit_and_meet_the_others(config, rows, name):
+    """What fails is the exit velocity (and on fast-fall-a the overlap, by under 1 %); the
+    velocity stays within the Bernoulli speed of the pressure that drives the flow at each
+    instant, p_sub − min(p_c, 0) (velocity_over_drive_max)."""
     physics = rows[name][2]
-    assert physics["failed"] == "fold_overlap_max_mm"
-    assert physics["fold_overlap_max_mm"] < 1.01 * config["simulator"]["physics"]["limits"]["fold_overlap_max_mm"]
+    limits = config["simulator"]["physics"]["limits"]
+    failed = set(physics["failed"].split(";"))
+    assert "velocity_over_bernoulli_max" in failed
+    assert failed <= {"velocity_over_bernoulli_max", "fold_overlap_max_mm"}
+    assert physics["fold_overlap_max_mm"] < 1.01 * limits["fold_overlap_max_mm"]
+    assert physics["velocity_over_drive_max"] <= limits["velocity_over_bernoulli_max"]
 
 
 @pytest.mark.xfail(strict=True, reason="measured: " + "; ".join(f"{k}: {v}" for k, v in FAILING.items()))
 @pytest.mark.parametrize("name", sorted(FAILING))
 def test_failing_glides_meet_every_limit(config, rows, name):
     _limits_met(config, rows[name][2])
-
-
-def test_interactive_exit_velocity_exceeds_the_p_sub_limit_only_by_the_negative_counter_pressure(config, rows):
-    """On [ɑ] the flow reaches 1.7 x sqrt(2 p_sub/ρ), but never more than the Bernoulli speed
-    of the pressure that drives it at that instant (p_sub − p_c, p_c < 0 at closure)."""
-    physics = rows["slow-rise-a"][2]
-    assert physics["velocity_over_psub_limit_max"] > 1.1
-    assert physics["velocity_over_bernoulli_max"] <= 1.1
 
 
 def test_interactive_source_does_not_lock_the_rising_glide_at_f1(rows):

@@ -120,7 +120,7 @@ def test_momentum_form_conserves_i_u_without_drive_and_loss_and_matches_the_fixe
     assert interactive.momentum_step(1e-6, -1e-5, d2, 610.0, 0.0, 5e4, cv, ci, ck) == (0.0, 0.0)
 
 
-def test_exit_velocity_limit_uses_the_pressure_driving_the_flow_at_each_instant():
+def test_velocity_over_drive_uses_the_pressure_driving_the_flow_at_each_instant():
     """A steady jet with k_t = 1 under p_sub − p_c reaches exactly sqrt(2 (p_sub − p_c)/ρ);
     a negative p_c adds to the drive, a positive one is not counted."""
     rho, p_sub = 1.2, 600.0

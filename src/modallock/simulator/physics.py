@@ -12,18 +12,16 @@ Each simulated glide is checked against what a vocal apparatus can do; the limit
 * **counter pressure**: the largest RMS of ``p_c`` over a window of ``window_s``,
   relative to ``p_sub`` (an acoustic pressure at the glottis above the lung pressure
   that drives the flow is not produced by a voice).
-* **particle velocity**: the glottal exit velocity ``U / (h ΔW1)`` against the Bernoulli
-  limit of the pressure that drives the flow at the same instant, ``sqrt(2 (p_sub −
-  min(p_c(t), 0)) / ρ)``: the speed that the whole driving pressure can give to the air.
-  For a source whose flow sees the tract (the interactive variant with feedback) a
-  negative counter pressure adds to the drive (level-1 interaction, Titze 2008, JASA
-  123:2733: the inertive tract pulls the flow during closing); a positive one is not
-  counted (the limit never falls below ``sqrt(2 p_sub/ρ)``). For the paper's source,
-  whose flow ignores ``p_c``, and without feedback the drive is ``p_sub``, and the
-  figure is the peak velocity over ``sqrt(2 p_sub/ρ)`` as before. For information,
-  ``velocity_over_psub_limit_max`` is the peak velocity over ``sqrt(2 p_sub/ρ)`` for
-  every source, and ``transglottal_limit_m_s`` the speed for the largest transglottal
-  pressure of the glide, ``p_sub − min p_c``.
+* **particle velocity**: the largest glottal exit velocity ``U / (h ΔW1)`` against the
+  Bernoulli limit ``sqrt(2 p_sub / ρ)``, the speed that the lungs' pressure can give to the
+  air (``velocity_over_bernoulli_max``, the checked figure). For information:
+  ``velocity_over_drive_max``, the velocity at each instant over the Bernoulli speed of
+  the pressure that drives the flow then, ``sqrt(2 (p_sub − min(p_c(t), 0)) / ρ)`` (for
+  a source whose flow sees the tract, the interactive variant with feedback, a negative
+  counter pressure adds to the drive: level-1 interaction, Titze 2008, JASA 123:2733; for
+  the paper's source and without feedback it equals the checked figure), and
+  ``transglottal_limit_m_s``, the speed for the largest transglottal pressure of the
+  glide, ``p_sub − min p_c``.
 * **fold overlap**: the largest ``−ΔW1`` (mm): how far the Hertz contact lets the folds
   pass through each other.
 * **damping ratio**: of the folds' two modes at the pitch parameter P(t), with
@@ -50,7 +48,7 @@ from scipy.linalg import eigh
 PHYSICS_COLUMNS = (
     "glide", "source", "vowel", "direction", "feedback", "duration_s", "p_sub_pa", "lung_power_w",
     "tract_power_w", "power_ratio_mean", "power_ratio", "pc_rms_over_psub_max", "velocity_max_m_s",
-    "bernoulli_limit_m_s", "velocity_over_bernoulli_max", "velocity_over_psub_limit_max", "transglottal_limit_m_s", "velocity_over_transglottal_max",
+    "bernoulli_limit_m_s", "velocity_over_bernoulli_max", "velocity_over_drive_max", "transglottal_limit_m_s", "velocity_over_transglottal_max",
     "fold_overlap_max_mm", "beta_min_kg_s", "beta_max_kg_s",
     "damping_ratio_min", "damping_ratio_max", "beta_limit_fraction", "chaos_f0_diff_hz", "chaos_frames",
     "step_jump_diff_hz", "passes", "failed", "operating_point",
@@ -260,8 +258,8 @@ def glide_physics(res, model, spec, f0: np.ndarray, f0_perturbed: np.ndarray, ju
         "power_ratio": float(np.nanmax(power_ratios(p_c, flow, model.p_sub, n_window))),
         "pc_rms_over_psub_max": float(windowed_rms(p_c, n_window).max() / model.p_sub),
         "velocity_max_m_s": float(velocity.max()), "bernoulli_limit_m_s": limit_v,
-        "velocity_over_bernoulli_max": driven_velocity_ratio(velocity, p_drive, model.p_sub, model.rho),
-        "velocity_over_psub_limit_max": float(velocity.max() / limit_v),
+        "velocity_over_bernoulli_max": float(velocity.max() / limit_v),
+        "velocity_over_drive_max": driven_velocity_ratio(velocity, p_drive, model.p_sub, model.rho),
         "transglottal_limit_m_s": bernoulli_limit(model.p_sub - min(0.0, float(p_c.min())), model.rho),
         "fold_overlap_max_mm": fold_overlap_max_mm(res.opening_m),
         "beta_min_kg_s": float(res.beta_kg_s.min()), "beta_max_kg_s": float(res.beta_kg_s.max()),
