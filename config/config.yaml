@@ -699,9 +699,10 @@ simulator:
         # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}:
         # perf/simulator_interactive_scan.py): a glottis of 1.2 mm at the trachea end
         # (6 mm: no oscillation at any ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
-        # coefficient 1e6 N/m^1.5 keeps the fold overlap near 0.1 mm (1e3: 0.65 mm). With the
-        # wall loss and ζ = 0.03, H0 = 1.2 mm is where the most glides meet every physics
-        # limit (15 of 16; 1.0 mm: 13, 1.1: 14, 1.3: 11, 1.4: 12; perf/simulator_interactive_glides.py).
+        # coefficient 1e6 N/m^1.5 keeps the fold overlap near 0.1 mm (1e3: 0.65 mm). H0 = 1.2
+        # mm was found with the wall loss at ζ = 0.03 (with the velocity counted against the
+        # instantaneous drive: 15 of 16 glides within every limit; 1.0 mm: 13, 1.1: 14, 1.3:
+        # 11, 1.4: 12; perf/simulator_interactive_glides.py) and kept at ζ = 0.1.
         h0_mm: 1.2
         hertz_n_m1_5: 1.0e+6
       tract:
@@ -718,14 +719,15 @@ simulator:
         # its length scaled for F1 = 647 Hz as in the paper variant; Story's [i], [ɑ] as shipped.
         vowels:
           oe: {file: maeda_oe.csv, length_scale: 0.80726, area_scale: 1.0, standin_for: "[ø:] of the paper (F1 = 647 Hz)"}
-      # RECONSTRUCTION: damping ratio 0.03, constant along the glide (β set every 100 ms
-      # from P), within the limit 0.2 and below Ishizaka & Flanagan's (1972) 0.1–0.6. With
-      # the momentum form of the flow and the wall loss, 0.02 left the rising [i] and the [ɑ]
-      # glides chaotic (f0 moved by 2–60 Hz by a 1e-9 change) with fold overlaps of 0.10–0.11
-      # mm on [ɑ]; with 0.03 (and H0 = 1.2 mm) 15 of the 16 glides meet every limit (0.025:
-      # 12, 0.032: 14; at H0 = 1 mm 0.035: 14; 0.04–0.05 also silence the [ø:] glides above f̃0 ≈ 400 Hz;
-      # perf/simulator_interactive_glides.py, docs/simulator-physics.md).
-      damping: {mode: damping_ratio, damping_ratio: 0.03, update_s: 0.1, beta_kg_s: 0.005}
+      # Damping ratio 0.1, constant along the glide (β set every 100 ms from P): the lower of
+      # Ishizaka & Flanagan's (1972, BSTJ 51:1233) open-phase fold damping ratios (0.1 and
+      # 0.6), within the limit 0.2. Taken from the literature, not from what the glides do:
+      # at 0.1 every glide meets every physics limit, and the folds oscillate only on parts
+      # of the [i] and rising [ɑ] glides, never on [ø:] (docs/simulator-physics.md). At the
+      # lower values a scan found (0.03 with H0 1.2 mm, chosen so that the folds oscillate
+      # more) the exit velocity reaches 1.14–1.87 sqrt(2 p_sub/ρ) on every glide that closes
+      # (perf/simulator_interactive_glides.py --override '{damping: {damping_ratio: 0.03}}').
+      damping: {mode: damping_ratio, damping_ratio: 0.1, update_s: 0.1, beta_kg_s: 0.005}
   # VocalTractLab 2.4 as an independent peer of the simulator (rules at the
   # end of workflow/rules/simulation.smk, target simulation_vtl, optional extra "peer").
   # VTL (Birkholz, vocaltractlab.de; API 2.4.2 in PyPI vocaltractlab-cython 0.0.16) couples

@@ -7,6 +7,7 @@ Each glide runs three more times inside :func:`~modallock.simulator.stage.simula
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -17,22 +18,6 @@ from modallock.simulator.stage import simulate_checked
 OE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
 PREDICTED = tuple(f"{speed}-{direction}-{vowel}" for vowel in ("i", "a") for speed in ("fast", "slow")
                   for direction in ("rise", "fall"))
-#: Measured failures at the configured operating point (docs/simulator-physics.md,
-#: ``python perf/simulator_interactive_glides.py``): the exit velocity over sqrt(2 p_sub/ρ)
-#: on every glide that closes (the narrow epilarynx pulls p_c below zero at closure, and
-#: the air moves faster than p_sub alone can drive it); on the fast falling [ɑ] glide also
-#: the fold overlap (0.1003 mm against 0.1 mm).
-FAILING = {
-    "oe_sub_rise": "exit velocity 1.23 x sqrt(2 p_sub/rho)",
-    "oe_sub_fall": "exit velocity 1.15 x",
-    "fast-rise-i": "exit velocity 1.15 x", "slow-rise-i": "exit velocity 1.15 x",
-    "fast-fall-i": "exit velocity 1.14 x", "slow-fall-i": "exit velocity 1.14 x",
-    "fast-rise-a": "exit velocity 1.87 x", "slow-rise-a": "exit velocity 1.86 x",
-    "slow-fall-a": "exit velocity 1.82 x",
-    "fast-fall-a": "exit velocity 1.87 x; fold overlap 0.1003 mm (limit 0.1 mm)",
-}
-
-
 @pytest.fixture(scope="module")
 def rows(config):
     sim = variant_config(config["simulator"], "interactive")
@@ -60,29 +45,25 @@ def _limits_met(config, physics) -> None:
     assert physics["passes"], physics["failed"]
 
 
-@pytest.mark.parametrize("name", tuple(g for g in OE_GLIDES + PREDICTED if g not in FAILING))
+@pytest.mark.parametrize("name", OE_GLIDES + PREDICTED)
 def test_interactive_glide_meets_every_physics_limit(config, rows, name):
     _limits_met(config, rows[name][2])
 
 
-@pytest.mark.parametrize("name", sorted(FAILING))
-def test_failing_glides_break_the_velocity_limit_and_meet_the_others(config, rows, name):
-    """What fails is the exit velocity (and on fast-fall-a the overlap, by under 1 %); the
-    velocity stays within the Bernoulli speed of the pressure that drives the flow at each
-    instant, p_sub − min(p_c, 0) (velocity_over_drive_max)."""
-    physics = rows[name][2]
-    limits = config["simulator"]["physics"]["limits"]
-    failed = set(physics["failed"].split(";"))
-    assert "velocity_over_bernoulli_max" in failed
-    assert failed <= {"velocity_over_bernoulli_max", "fold_overlap_max_mm"}
-    assert physics["fold_overlap_max_mm"] < 1.01 * limits["fold_overlap_max_mm"]
-    assert physics["velocity_over_drive_max"] <= limits["velocity_over_bernoulli_max"]
+def _voiced(traj: pd.DataFrame) -> float:
+    return float(np.isfinite(traj["f0_hz"].to_numpy()).mean())
 
 
-@pytest.mark.xfail(strict=True, reason="measured: " + "; ".join(f"{k}: {v}" for k, v in FAILING.items()))
-@pytest.mark.parametrize("name", sorted(FAILING))
-def test_failing_glides_meet_every_limit(config, rows, name):
-    _limits_met(config, rows[name][2])
+def test_at_the_physiological_damping_the_folds_oscillate_on_i_and_rising_a_but_not_on_oe(rows):
+    """The finding at ζ = 0.1 (docs/simulator-physics.md): the limits hold, and the folds run
+    only where the tract helps them most; on [ø:] they stay at rest, so there is no lock."""
+    assert all(_voiced(rows[g][0]) == 0.0 for g in OE_GLIDES)
+    assert _voiced(rows["fast-rise-i"][0]) > 0.4 and _voiced(rows["slow-rise-i"][0]) > 0.4
+    assert _voiced(rows["fast-rise-a"][0]) > 0.2
+    # where they oscillate, they close and are loaded by the tract: the limits are not met
+    # for want of motion
+    assert rows["fast-rise-i"][2]["pc_rms_over_psub_max"] > 0.3
+    assert rows["fast-rise-i"][2]["fold_overlap_max_mm"] > 0.01
 
 
 def test_interactive_source_does_not_lock_the_rising_glide_at_f1(rows):
