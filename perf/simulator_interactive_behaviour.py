@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from modallock.config import load_config
-from modallock.simulator.glides import calibrate, experiment_glides, paper_glides, predicted_dr_table, run_glide, trajectory
+from modallock.simulator.glides import calibrate, every_glide, predicted_dr_table, run_glide, trajectory
 from modallock.simulator.jumps import analyse_glide
 from modallock.simulator.model import VowelModel, variant_config
 
@@ -24,9 +24,7 @@ def main() -> None:
     cfg = load_config()
     sim = variant_config(cfg["simulator"], "interactive")
     cal = calibrate(cfg["simulator"])
-    specs = dict(paper_glides(sim))
-    for vowel in sim["predicted_vowels"]:
-        specs.update(experiment_glides(cfg["stimuli"], vowel))
+    specs = every_glide(sim, cfg["stimuli"])
     predicted = []
     for name, spec in specs.items():
         model = VowelModel(sim, spec.vowel)

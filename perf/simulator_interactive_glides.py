@@ -20,7 +20,7 @@ import pandas as pd
 import yaml
 
 from modallock.config import load_config
-from modallock.simulator.glides import calibrate, experiment_glides, paper_glides
+from modallock.simulator.glides import calibrate, every_glide
 from modallock.simulator.model import VowelModel, deep_merge, variant_config
 from modallock.simulator.stage import simulate_checked
 
@@ -37,9 +37,7 @@ def main() -> None:
                                           interactive=deep_merge(sim_cfg["variants"]["interactive"], over)))
     sim = variant_config(sim_cfg, "interactive")
     cal = calibrate(sim_cfg)  # the paper variant's f̃0(P), as the workflow uses
-    specs = dict(paper_glides(sim))
-    for vowel in sim["predicted_vowels"]:
-        specs.update({f"{k}": v for k, v in experiment_glides(cfg["stimuli"], vowel).items()})
+    specs = every_glide(sim, cfg["stimuli"])
     only = [s for s in args.only.split(",") if s]
     rows = []
     t0 = time.process_time()

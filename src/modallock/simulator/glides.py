@@ -177,6 +177,15 @@ def experiment_glides(stimuli_cfg: dict, vowel: str) -> dict[str, GlideSpec]:
     return out
 
 
+def every_glide(sim_cfg: dict, stimuli_cfg: dict) -> dict[str, GlideSpec]:
+    """The paper's glides and the experiment's glides over each of ``simulator.predicted_vowels``
+    (name -> spec): every glide a variant runs in the default target."""
+    specs = paper_glides(sim_cfg)
+    for vowel in sim_cfg["predicted_vowels"]:
+        specs.update(experiment_glides(stimuli_cfg, vowel))
+    return specs
+
+
 def run_glide(sim_cfg: dict, spec: GlideSpec, calibration: pd.DataFrame,
               model: VowelModel | None = None) -> tuple[SimulationResult, np.ndarray]:
     """Simulate ``spec``; return the result (pre-roll removed, time from 0) and f̃0 per step.

@@ -72,25 +72,6 @@ def wedge_coefficients(d1, d2, c_visc, c_iner, c_kin):
 
 
 @njit(cache=True, inline="always")
-def flow_step(u_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin):
-    """Backward-Euler volume flow ``U`` (m³/s) after one step at the openings ``d1, d2`` (m).
-
-    Solves ``I (U − U_old)/dt = drive − (R + extra_r) U − K |U| U``; ``drive_pa`` is the
-    pressure that drives the flow (``p_sub − p_c`` with its known part), ``extra_r``
-    (Pa·s/m³) the tract's instantaneous resistance when the tract is solved with it.
-    Closed glottis (an opening below :data:`.flow.CLOSURE_FLOOR_M`): U = 0.
-    """
-    if d1 <= CLOSURE_FLOOR_M or d2 <= CLOSURE_FLOOR_M:
-        return 0.0
-    inertance, resistance, kinetic = wedge_coefficients(d1, d2, c_visc, c_iner, c_kin)
-    b = inertance * inv_dt + resistance + extra_r
-    c = inertance * inv_dt * u_old + drive_pa
-    ac = abs(c)
-    u = 2.0 * ac / (b + np.sqrt(b * b + 4.0 * kinetic * ac))
-    return u if c >= 0.0 else -u
-
-
-@njit(cache=True, inline="always")
 def momentum_step(phi_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin):
     """Backward-Euler ``(U, I U)`` after one step of ``d(I U)/dt = drive − (R + extra_r) U − K |U| U``.
 
@@ -109,6 +90,20 @@ def momentum_step(phi_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_
     u = 2.0 * ac / (b + np.sqrt(b * b + 4.0 * kinetic * ac))
     u = u if c >= 0.0 else -u
     return u, inertance * u
+
+
+@njit(cache=True, inline="always")
+def flow_step(u_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin):
+    """Backward-Euler volume flow ``U`` (m³/s) after one step at the openings ``d1, d2`` (m)
+    with the inertance held at its value for these openings: ``I (U − U_old)/dt = drive −
+    (R + extra_r) U − K |U| U`` (:func:`momentum_step` from the momentum ``I U_old``; the
+    loop uses the momentum form itself). ``drive_pa`` is the pressure that drives the flow,
+    ``extra_r`` (Pa·s/m³) the tract's instantaneous resistance. Closed glottis: U = 0.
+    """
+    if d1 <= CLOSURE_FLOOR_M or d2 <= CLOSURE_FLOOR_M:
+        return 0.0
+    inertance = wedge_coefficients(d1, d2, c_visc, c_iner, c_kin)[0]
+    return momentum_step(inertance * u_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin)[0]
 
 
 @njit(cache=True)
