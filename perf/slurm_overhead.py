@@ -38,7 +38,8 @@ from pathlib import Path
 PROJECT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(PROJECT / "src"))
 
-from modallock.reproduce import WORKFLOW_PARTS, differing_outputs, output_files  # noqa: E402
+from modallock import reproduce  # noqa: E402
+from modallock.reproduce import differing_outputs, output_files  # noqa: E402
 
 #: the project's bound: the Slurm run within this factor of the local run's wall time
 MAX_RATIO = 2.0
@@ -46,16 +47,9 @@ MAX_RATIO = 2.0
 
 def copy_workflow(root: Path) -> Path:
     """A fresh copy of the workflow at ``root`` (as tests/conftest.py's WorkflowCopy makes)."""
-    root.mkdir(parents=True)
-    for part in WORKFLOW_PARTS:
-        src = PROJECT / part
-        if src.is_dir():
-            shutil.copytree(src, root / part, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
-        else:
-            shutil.copy2(src, root / part)
-    for folder in ("stimuli", "recordings", "results", "logs"):
-        (root / folder).mkdir()
-    return root
+    if root.exists():
+        raise FileExistsError(root)
+    return reproduce.copy_workflow(PROJECT, root)
 
 
 def run(copy: Path, args: list[str], timeout_s: int) -> tuple[int, float, float]:

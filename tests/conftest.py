@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import copy
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -14,7 +13,7 @@ import yaml
 
 PROJECT = Path(__file__).resolve().parents[1]
 
-from modallock.reproduce import WORKFLOW_PARTS  # noqa: E402  (what a temporary copy contains)
+from modallock.reproduce import copy_workflow  # noqa: E402
 
 
 @pytest.fixture(scope="session")
@@ -41,17 +40,9 @@ class WorkflowCopy:
 
     def __init__(self, root: Path):
         self.root = root
-        root.mkdir(parents=True, exist_ok=True)
         # the environment of snakemake runs: the copy's own package first on the path
         self.env = {**os.environ, "PYTHONPATH": str(root / "src")}
-        for part in WORKFLOW_PARTS:
-            src = PROJECT / part
-            if src.is_dir():
-                shutil.copytree(src, root / part, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
-            else:
-                shutil.copy2(src, root / part)
-        for folder in ("stimuli", "recordings", "results", "logs"):
-            (root / folder).mkdir(exist_ok=True)
+        copy_workflow(PROJECT, root)
 
     @property
     def config_path(self) -> Path:

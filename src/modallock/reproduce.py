@@ -1,12 +1,15 @@
-"""Do two runs of the workflow give the same outputs? (byte for byte, bar the creation time).
+"""Copies of the workflow, and do two runs of it give the same outputs? (byte for byte, bar
+the creation time).
 
-Used by the cluster test and ``perf/slurm_overhead.py`` to compare a run under the Slurm
-profile with a local ``--cores 2`` run of the same workflow.
+Used by the tests (temporary copies on tiny configs), by the cluster test and
+``perf/slurm_overhead.py`` to compare a run under the Slurm profile with a local
+``--cores 2`` run of the same workflow, and by ``perf/insilico_voicing_convention.py``.
 """
 
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 #: What a copy of the workflow needs to run on its own (tests, benchmarks): the copy runs its
@@ -17,6 +20,28 @@ WORKFLOW_PARTS = ("Snakefile", "config", "workflow", "profiles", "src", "require
 #: Files whose content legitimately differs between runs, and the JSON keys that do:
 #: ``results/provenance.json`` records when it was written.
 VOLATILE_JSON_KEYS = {"provenance.json": ("created_utc",)}
+
+
+def copy_workflow(project: str | Path, root: str | Path) -> Path:
+    """Copy the workflow at ``project`` to ``root`` (created if missing) with empty data folders.
+
+    Returns
+    -------
+    pathlib.Path
+        ``root``; run Snakemake there with ``PYTHONPATH=root/src`` so that the copy runs its
+        own package sources.
+    """
+    project, root = Path(project), Path(root)
+    root.mkdir(parents=True, exist_ok=True)
+    for part in WORKFLOW_PARTS:
+        src = project / part
+        if src.is_dir():
+            shutil.copytree(src, root / part, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+        else:
+            shutil.copy2(src, root / part)
+    for folder in ("stimuli", "recordings", "results", "logs"):
+        (root / folder).mkdir(exist_ok=True)
+    return root
 
 
 def comparable_bytes(path: Path) -> bytes:

@@ -8,6 +8,8 @@ import pytest
 from scipy import stats
 
 from modallock.analysis.glides import GLIDE_COLUMNS
+from modallock.config import load_config
+from modallock.insilico.accuracy import gain_accuracy
 from modallock.insilico.singer import TRUTH_COLUMNS
 from modallock.insilico.stage import COMPENSATION_COLUMNS
 
@@ -49,3 +51,8 @@ def test_no_feedback_no_counter_pressure_gives_no_vowel_effect(workflow_copy):
     assert (out / "compensation.png").stat().st_size > 0 and (out / "g0" / "figures" / "vs01.png").exists()
     t1 = pd.read_csv(out / "table1_vs_paper.csv")
     assert len(t1) == 10 and {"paper_mean", "project_mean"} <= set(t1.columns)
+    # where the voice is regular from end to end the analysis recovers the simulator's own f0
+    # and DR (the accuracy requirement; docs/insilico.md)
+    acc = gain_accuracy(out / "g0", load_config(wf.config_path))
+    assert acc["median_f0_err_%"] < 0.5
+    assert acc["full_glides"] >= 80 and acc["dr_within_0.02_%"] >= 95.0, acc

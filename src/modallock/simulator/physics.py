@@ -44,6 +44,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import eigh
 
+from .tracking import steady_f0
+
 #: Columns of ``physics.csv``.
 PHYSICS_COLUMNS = (
     "glide", "source", "vowel", "direction", "feedback", "duration_s", "p_sub_pa", "lung_power_w",
@@ -129,6 +131,30 @@ def driven_velocity_ratio(velocity: np.ndarray, p_c: np.ndarray, p_sub: float, r
     v = np.asarray(velocity, float)
     drive = p_sub - np.minimum(np.asarray(p_c, float), 0.0)
     return float(np.max(v / np.sqrt(2.0 * drive / rho)))
+
+
+def self_oscillation(model, p: float, run_s: float, settle_s: float, feedback: bool = True) -> tuple[float, float]:
+    """Does ``model`` self-oscillate at constant fold tension ``p``?
+
+    The folds start from the model's initial state (at rest, the superior ends displaced
+    by ``initial.displacement_mm``: the kick) and run ``run_s`` s at constant P; after
+    ``settle_s`` s the kick's transient has gone and what remains is self-sustained.
+
+    Returns
+    -------
+    amplitude_mm, f0_hz : float
+        Half peak-to-peak of the opening after ``settle_s`` (mm; NaN if the run leaves the
+        simulator's range) and its cycle f0 (Hz; NaN at rest).
+    """
+    from .model import SimulationUnstable  # lazily: the model imports this module
+
+    try:
+        res = model.simulate(np.full(int(round(run_s / model.dt)) + 1, float(p)), feedback=feedback)
+    except SimulationUnstable:
+        return float("nan"), float("nan")
+    opening = res.opening_m[int(round(settle_s / model.dt)):]
+    amplitude = 0.5 * float(np.ptp(opening)) * 1e3
+    return amplitude, steady_f0(opening, model.dt) if amplitude > 0 else float("nan")
 
 
 def fold_overlap_max_mm(opening: np.ndarray) -> float:

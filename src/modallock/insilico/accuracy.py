@@ -1,0 +1,78 @@
+"""How well the analysis stage recovers the in-silico singers' own f0 and DR.
+
+The figures of ``perf/insilico_accuracy.py`` and ``perf/insilico_voicing_convention.py``: a
+gain's cohort (``results/insilico/g{gain}/``) against each singer's ``truth.csv`` (the
+simulator's own cycle-by-cycle f0), with the functions that ``perf/analysis_accuracy.py``
+uses for the synthetic cohort.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..analysis.accuracy import dr_errors, f0_errors
+
+
+def gain_accuracy(folder: str | Path, config: dict) -> dict:
+    """Accuracy figures of one gain's cohort.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        ``results/insilico/g{gain}``: its ``glides/all.csv``, ``f0/``, ``recordings/``.
+    config : dict
+        The project config (``analysis.dr``, ``stimuli.glide.f_low_hz``, ``insilico``).
+
+    Returns
+    -------
+    dict
+        ``frames``, ``median_f0_err_%``, ``p95_f0_err_%`` (relative f0 error of Praat's f0 on
+        frames voiced in both), ``full_glides`` (full by the analysis), ``dr_within_0.02_%``,
+        ``median_dr_err`` (on those), ``simulator_voiced_%`` (intended frames on which the
+        folds oscillate), ``unstable_trials``, ``trials``, and per vowel ``voiced_{v}_%``,
+        ``f0_over_intention_{v}``, ``c_at_bound_{v}_%`` (correction at its bound).
+    """
+    folder = Path(folder)
+    glides = pd.read_csv(folder / "glides" / "all.csv")
+    dcfg = config["analysis"]["dr"]
+    f_low = config["stimuli"]["glide"]["f_low_hz"]
+    frames, drs, voiced, unstable, n_trials = [], [], [], 0, 0
+    per_vowel = {"i": [], "a": []}
+    c_max = float(config["insilico"]["max_correction_cents"])
+    for rec in sorted((folder / "recordings").iterdir()):
+        singer = rec.name
+        truth = pd.read_csv(rec / "truth.csv")
+        meta = json.loads((rec / "subject.json").read_text())
+        unstable += len(meta["unstable_trials"])
+        n_trials += truth["trial"].nunique()
+        intended = truth["intention_hz"].notna()
+        voiced.append(truth.loc[intended, "f0_hz"].notna().to_numpy())
+        vowel_of = pd.read_csv(rec / "trials.csv").set_index("trial")["vowel"]
+        tv = truth[intended].assign(vowel=lambda d: d["trial"].map(vowel_of))
+        for v in per_vowel:
+            per_vowel[v].append(tv[tv["vowel"] == v])
+        f0 = pd.read_csv(folder / "f0" / f"{singer}.csv")
+        frames.append(f0_errors(f0, truth[["trial", "time_s", "f0_hz"]])["rel_error"])
+        d = dr_errors(glides[glides["subject"] == singer], truth[["trial", "time_s", "f0_hz"]], f_low,
+                      dcfg["gamma"], dcfg["treatment"])
+        drs.append(d)
+    frames = pd.concat(frames)
+    d = pd.concat(drs)
+    extra = {}
+    for v, parts in per_vowel.items():
+        tv = pd.concat(parts)
+        extra[f"voiced_{v}_%"] = 100 * tv["f0_hz"].notna().mean()
+        extra[f"f0_over_intention_{v}"] = (tv["f0_hz"] / tv["intention_hz"]).median()
+        c = 1200 * np.log2(tv["f_tilde_hz"] / tv["intention_hz"])
+        extra[f"c_at_bound_{v}_%"] = 100 * (c.abs() >= c_max - 1).mean()
+    full = d[d["full"]]
+    return {"frames": len(frames), "median_f0_err_%": 100 * frames.median(),
+            "p95_f0_err_%": 100 * frames.quantile(0.95), "full_glides": len(full),
+            "dr_within_0.02_%": 100 * (full["abs_error"] <= 0.02).mean() if len(full) else np.nan,
+            "median_dr_err": full["abs_error"].median() if len(full) else np.nan,
+            "simulator_voiced_%": 100 * np.concatenate(voiced).mean(), "unstable_trials": unstable,
+            "trials": n_trials, **extra}
