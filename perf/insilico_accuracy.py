@@ -11,7 +11,10 @@ extracted f0 is within 0.02 of the DR of the simulator's f0; as
 ``perf/analysis_accuracy.py`` does for the synthetic cohort (the same functions). Also the
 voicing of the simulator itself: the share of the intended (voiced) frames on which the
 folds oscillate (all, and per vowel), the median of its f0 over the intention per vowel,
-the share of frames with the correction at its bound, and the unstable trials.
+the share of frames with the correction at its bound, the unstable trials, and per vowel
+the glides full by the simulator's own f0, the median of each glide's highest own f0 over
+the singer's F1, and the share of glides whose own f0 passes F1. One row per figure, one
+column per gain.
 """
 
 from __future__ import annotations
@@ -41,6 +44,8 @@ if __name__ == "__main__":
         if not (folder / "glides" / "all.csv").is_file():
             sys.exit(f"{folder}/glides/all.csv is missing; run `snakemake --cores 2 insilico` first")
         rows.append({"gain_per_s": float(g), **gain_accuracy(folder, config)})
-    pd.set_option("display.width", 200)
-    print(pd.DataFrame(rows).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    # one row per figure, one column per gain
+    table = pd.DataFrame(rows).set_index("gain_per_s").T
+    table.columns = [f"g={g:g}/s" for g in table.columns]
+    print(table.to_string(float_format=lambda v: f"{v:.3f}"))
     print("requirements: median f0 error < 0.5 %; DR within 0.02 for >= 95 % of full glides")

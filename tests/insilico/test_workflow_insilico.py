@@ -56,3 +56,5 @@ def test_no_feedback_no_counter_pressure_gives_no_vowel_effect(workflow_copy):
     acc = gain_accuracy(out / "g0", load_config(wf.config_path))
     assert acc["median_f0_err_%"] < 0.5
     assert acc["full_glides"] >= 80 and acc["dr_within_0.02_%"] >= 95.0, acc
+    # and the simulator's own f0 covers the DR band on both vowels where the tract cannot act
+    assert acc["sim_full_i"] >= 40 and acc["sim_full_a"] >= 40, acc

@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.accuracy import dr_errors, f0_errors
+from ..dr import is_full
 
 
 def gain_accuracy(folder: str | Path, config: dict) -> dict:
@@ -34,7 +35,10 @@ def gain_accuracy(folder: str | Path, config: dict) -> dict:
         frames voiced in both), ``full_glides`` (full by the analysis), ``dr_within_0.02_%``,
         ``median_dr_err`` (on those), ``simulator_voiced_%`` (intended frames on which the
         folds oscillate), ``unstable_trials``, ``trials``, and per vowel ``voiced_{v}_%``,
-        ``f0_over_intention_{v}``, ``c_at_bound_{v}_%`` (correction at its bound).
+        ``f0_over_intention_{v}``, ``c_at_bound_{v}_%`` (correction at its bound),
+        ``sim_full_{v}`` (glides full by the simulator's own f0), ``max_f0_over_f1_{v}`` (the
+        median over glides of the highest own f0 over the singer's F1 of the vowel) and
+        ``above_f1_{v}_%`` (glides whose own f0 passes that F1).
     """
     folder = Path(folder)
     glides = pd.read_csv(folder / "glides" / "all.csv")
@@ -42,6 +46,7 @@ def gain_accuracy(folder: str | Path, config: dict) -> dict:
     f_low = config["stimuli"]["glide"]["f_low_hz"]
     frames, drs, voiced, unstable, n_trials = [], [], [], 0, 0
     per_vowel = {"i": [], "a": []}
+    glide_rows = []
     c_max = float(config["insilico"]["max_correction_cents"])
     for rec in sorted((folder / "recordings").iterdir()):
         singer = rec.name
@@ -55,6 +60,12 @@ def gain_accuracy(folder: str | Path, config: dict) -> dict:
         tv = truth[intended].assign(vowel=lambda d: d["trial"].map(vowel_of))
         for v in per_vowel:
             per_vowel[v].append(tv[tv["vowel"] == v])
+        f1 = meta["voice"]["f1_hz"]
+        for trial, g in truth.groupby("trial", sort=False):
+            own = g["f0_hz"].to_numpy(float)
+            top = np.nanmax(own) if np.isfinite(own).any() else np.nan
+            glide_rows.append({"vowel": vowel_of[trial], "full": is_full(own, f_low, dcfg["gamma"]),
+                               "top_over_f1": top / f1[vowel_of[trial]]})
         f0 = pd.read_csv(folder / "f0" / f"{singer}.csv")
         frames.append(f0_errors(f0, truth[["trial", "time_s", "f0_hz"]])["rel_error"])
         d = dr_errors(glides[glides["subject"] == singer], truth[["trial", "time_s", "f0_hz"]], f_low,
@@ -63,12 +74,17 @@ def gain_accuracy(folder: str | Path, config: dict) -> dict:
     frames = pd.concat(frames)
     d = pd.concat(drs)
     extra = {}
+    by_glide = pd.DataFrame(glide_rows)
     for v, parts in per_vowel.items():
         tv = pd.concat(parts)
         extra[f"voiced_{v}_%"] = 100 * tv["f0_hz"].notna().mean()
         extra[f"f0_over_intention_{v}"] = (tv["f0_hz"] / tv["intention_hz"]).median()
         c = 1200 * np.log2(tv["f_tilde_hz"] / tv["intention_hz"])
         extra[f"c_at_bound_{v}_%"] = 100 * (c.abs() >= c_max - 1).mean()
+        gv = by_glide[by_glide["vowel"] == v]
+        extra[f"sim_full_{v}"] = int(gv["full"].sum())
+        extra[f"max_f0_over_f1_{v}"] = gv["top_over_f1"].median()
+        extra[f"above_f1_{v}_%"] = 100 * (gv["top_over_f1"] > 1.0).mean()
     full = d[d["full"]]
     return {"frames": len(frames), "median_f0_err_%": 100 * frames.median(),
             "p95_f0_err_%": 100 * frames.quantile(0.95), "full_glides": len(full),
