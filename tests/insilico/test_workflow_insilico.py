@@ -9,7 +9,7 @@ from scipy import stats
 
 from modallock.analysis.glides import GLIDE_COLUMNS
 from modallock.config import load_config
-from modallock.insilico.accuracy import gain_accuracy
+from modallock.insilico.accuracy import fading_ends, gain_accuracy
 from modallock.insilico.singer import TRUTH_COLUMNS
 from modallock.insilico.stage import COMPENSATION_COLUMNS
 
@@ -58,3 +58,8 @@ def test_no_feedback_no_counter_pressure_gives_no_vowel_effect(workflow_copy):
     assert acc["full_glides"] >= 80 and acc["dr_within_0.02_%"] >= 95.0, acc
     # and the simulator's own f0 covers the DR band on both vowels where the tract cannot act
     assert acc["sim_full_i"] >= 40 and acc["sim_full_a"] >= 40, acc
+    # there the simulator's voice and Praat's track end together (within one 5 ms truth frame
+    # in the median), unlike the fading voices of the interactive variant (docs/insilico.md)
+    ends = fading_ends(out / "g0", load_config(wf.config_path))
+    assert len(ends) == acc["full_glides"]
+    assert abs(ends["praat_later_ms"].median()) <= 5.0, ends["praat_later_ms"].describe()

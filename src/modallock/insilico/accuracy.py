@@ -92,3 +92,61 @@ def gain_accuracy(folder: str | Path, config: dict) -> dict:
             "median_dr_err": full["abs_error"].median() if len(full) else np.nan,
             "simulator_voiced_%": 100 * np.concatenate(voiced).mean(), "unstable_trials": unstable,
             "trials": n_trials, **extra}
+
+
+def fading_ends(folder: str | Path, config: dict, window_s: float = 0.01) -> pd.DataFrame:
+    """Where the voice ends for the simulator and for Praat, on every glide the analysis calls full.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        ``results/insilico/g{gain}``.
+    config : dict
+        The project config.
+    window_s : float
+        RMS window (s) of the levels.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``subject, trial, vowel, direction, truth_end_s, praat_end_s, praat_later_ms``
+        (the last voiced frame of ``truth.csv`` and of Praat's f0, s from the glide onset),
+        ``truth_end_db, praat_end_db`` (the recording's AC level, its standard deviation over
+        ``window_s`` around each end, dB re the glide's loudest window), ``dr, true_dr``.
+    """
+    import soundfile as sf
+
+    folder = Path(folder)
+    glides = pd.read_csv(folder / "glides" / "all.csv")
+    dcfg = config["analysis"]["dr"]
+    f_low = config["stimuli"]["glide"]["f_low_hz"]
+    rows = []
+    for singer, sg in glides[glides["full"]].groupby("subject", sort=True):
+        rec = folder / "recordings" / singer
+        truth = pd.read_csv(rec / "truth.csv")
+        f0 = pd.read_csv(folder / "f0" / f"{singer}.csv")
+        onset = pd.read_csv(rec / "trials.csv").set_index("trial")["glide_onset_s"]
+        audio, fs = sf.read(rec / "session.wav", dtype="float64")
+        n = max(1, int(round(window_s * fs)))
+        errors = dr_errors(sg, truth[["trial", "time_s", "f0_hz"]], f_low, dcfg["gamma"], dcfg["treatment"])
+        for g, err in zip(sg.itertuples(index=False), errors.itertuples(index=False)):
+            tv = truth[(truth["trial"] == g.trial) & truth["f0_hz"].notna()]["time_s"]
+            pv = f0[(f0["trial"] == g.trial) & f0["voiced"].astype(bool)]["time_s"]
+            t0 = float(onset[g.trial])
+            start, stop = int(t0 * fs), int((t0 + pv.max()) * fs) + n
+            seg = audio[start:stop]
+            box = np.ones(n) / n
+            # AC levels: the lip pressure carries the mean flow's DC, which a voice level must not count
+            loudest = np.sqrt(np.max(np.convolve(seg ** 2, box, "valid") - np.convolve(seg, box, "valid") ** 2))
+
+            def level_db(t_s: float) -> float:
+                i = int(round((t0 + t_s) * fs))
+                return 20.0 * np.log10(np.std(audio[max(0, i - n // 2): i + n // 2]) / loudest)
+
+            te = float(tv.max()) if len(tv) else np.nan
+            rows.append({"subject": singer, "trial": int(g.trial), "vowel": g.vowel, "direction": g.direction,
+                         "truth_end_s": te, "praat_end_s": float(pv.max()),
+                         "praat_later_ms": 1e3 * (float(pv.max()) - te),
+                         "truth_end_db": level_db(te) if len(tv) else np.nan, "praat_end_db": level_db(float(pv.max())),
+                         "dr": g.dr, "true_dr": err.true_dr})
+    return pd.DataFrame(rows)
