@@ -22,7 +22,7 @@ import argparse
 import numpy as np
 
 from modallock.config import load_config
-from modallock.simulator.glides import calibrate
+from modallock.simulator.glides import calibrate, schedule_from
 from modallock.simulator import physics
 from modallock.simulator.model import VowelModel, deep_merge, variant_config
 
@@ -64,8 +64,8 @@ def main() -> None:
     args = parser.parse_args()
     config = load_config()
     sim = variant_config(config["simulator"], args.source)
-    cal = calibrate(variant_config(config["simulator"], "paper"))  # the singers' nominal map
-    cal = cal[cal["direction"] == "rise"]
+    # the singers' feed-forward map: the nominal (paper variant's) calibration
+    schedule = schedule_from(calibrate(variant_config(config["simulator"], "paper")), "rise")
     min_amp = float(config["insilico"]["heard"]["min_amplitude_mm"])
     f_low = float(config["stimuli"]["glide"]["f_low_hz"])
     print(f"source={args.source} feedback={not args.no_feedback} damping={sim['damping']} "
@@ -74,7 +74,7 @@ def main() -> None:
     print("vowel  f_tilde_hz      P  threshold_pa  highest_pa  f0_at_threshold_hz  titze_1992_pa")
     for vowel in VOWELS:
         for f_tilde in f_low * 2.0 ** np.linspace(0.0, 1.0, 9):
-            p = float(np.interp(f_tilde, cal["f_tilde_hz"], cal["p"]))
+            p = float(schedule.p_of(f_tilde))
             lo, hi, f0 = oscillating_range(sim, vowel, p, grid, min_amp, args.run, args.settle,
                                            not args.no_feedback)
             lo_s, hi_s = ("none", "none") if np.isnan(lo) else (f"{lo:.0f}", f"{hi:.0f}")

@@ -8,12 +8,11 @@ singers' feed-forward map).
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from modallock.dr import critical_frequencies
 from modallock.simulator import physics
-from modallock.simulator.glides import calibrate
+from modallock.simulator.glides import calibrate, schedule_from
 from modallock.simulator.model import VowelModel, deep_merge, variant_config
 
 RUN_S, SETTLE_S = 0.6, 0.4
@@ -22,15 +21,14 @@ RUN_S, SETTLE_S = 0.6, 0.4
 @pytest.fixture(scope="module")
 def setting(config):
     sim = variant_config(config["simulator"], "interactive")
-    cal = calibrate(config["simulator"])
-    cal = cal[cal["direction"] == "rise"]
+    schedule = schedule_from(calibrate(config["simulator"]), "rise")  # the singers' feed-forward map
     p_sub_lo, p_sub_hi = config["insilico"]["voice"]["p_sub_range_pa"]
     heard_mm = float(config["insilico"]["heard"]["min_amplitude_mm"])
     f_low = float(config["stimuli"]["glide"]["f_low_hz"])
     f_top = float(critical_frequencies(f_low, config["analysis"]["dr"]["gamma"])[-1])  # f_B of the DR
 
     def amplitude(vowel, f_tilde_hz, p_sub, feedback=True):
-        p = float(np.interp(f_tilde_hz, cal["f_tilde_hz"], cal["p"]))
+        p = float(schedule.p_of(f_tilde_hz))
         model = VowelModel(deep_merge(sim, {"flow": {"subglottal_pressure_pa": float(p_sub)}}), vowel)
         return physics.self_oscillation(model, p, RUN_S, SETTLE_S, feedback)
 

@@ -138,15 +138,16 @@ def fading_ends(folder: str | Path, config: dict, window_s: float = 0.01) -> pd.
             box = np.ones(n) / n
             # AC levels: the lip pressure carries the mean flow's DC, which a voice level must not count
             loudest = np.sqrt(np.max(np.convolve(seg ** 2, box, "valid") - np.convolve(seg, box, "valid") ** 2))
-
-            def level_db(t_s: float) -> float:
-                i = int(round((t0 + t_s) * fs))
-                return 20.0 * np.log10(np.std(audio[max(0, i - n // 2): i + n // 2]) / loudest)
-
-            te = float(tv.max()) if len(tv) else np.nan
+            te, pe = (float(tv.max()) if len(tv) else np.nan), float(pv.max())
             rows.append({"subject": singer, "trial": int(g.trial), "vowel": g.vowel, "direction": g.direction,
-                         "truth_end_s": te, "praat_end_s": float(pv.max()),
-                         "praat_later_ms": 1e3 * (float(pv.max()) - te),
-                         "truth_end_db": level_db(te) if len(tv) else np.nan, "praat_end_db": level_db(float(pv.max())),
+                         "truth_end_s": te, "praat_end_s": pe, "praat_later_ms": 1e3 * (pe - te),
+                         "truth_end_db": _ac_level_db(audio, fs, t0 + te, n, loudest) if len(tv) else np.nan,
+                         "praat_end_db": _ac_level_db(audio, fs, t0 + pe, n, loudest),
                          "dr": g.dr, "true_dr": err.true_dr})
     return pd.DataFrame(rows)
+
+
+def _ac_level_db(audio: np.ndarray, fs: float, time_s: float, n: int, reference: float) -> float:
+    """Standard deviation of ``n`` samples centred at ``time_s`` (s), in dB re ``reference``."""
+    i = int(round(time_s * fs))
+    return 20.0 * np.log10(np.std(audio[max(0, i - n // 2): i + n // 2]) / reference)
