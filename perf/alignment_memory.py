@@ -35,8 +35,8 @@ import soundfile as sf
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from modallock.stimuli.sounds import GlideSpec, reference_glide  # noqa: E402
 from modallock.config import load_config  # noqa: E402
+from modallock.stimuli.sounds import GlideSpec, reference_glide  # noqa: E402
 
 CHILD = """
 import json, resource, sys
@@ -54,8 +54,9 @@ print(json.dumps({{"offset_s": float(est["offset_s"].iloc[0]), "drift_ppm": floa
 PATHS = {"voice": None, "loopback": 1}
 
 
-def write_session(folder: Path, hours: float, fs: int, offset_s: float, config: dict, playback: Path,
-                  fs_play: int) -> int:
+def write_session(
+    folder: Path, hours: float, fs: int, offset_s: float, config: dict, playback: Path, fs_play: int
+) -> int:
     """A long stereo session (voice, loopback) and its playback; returns the number of trials."""
     conds = [("a", "rise", "fast"), ("i", "fall", "slow"), ("a", "fall", "fast"), ("i", "rise", "slow")]
     n = int(hours * 3600 * fs)
@@ -100,11 +101,12 @@ def add_glides(out: np.ndarray, start: int, fs: int, rows: list, glides: dict, o
         if a + g.size <= start or a >= start + out.size:
             continue
         i0, i1 = max(a, start), min(a + g.size, start + out.size)
-        out[i0 - start:i1 - start] += g[i0 - a:i1 - a]
+        out[i0 - start : i1 - start] += g[i0 - a : i1 - a]
 
 
-def write_glides(path: Path, n: int, fs: int, rows: list, glides: dict, offset_s: float,
-                 rng: np.random.Generator) -> None:
+def write_glides(
+    path: Path, n: int, fs: int, rows: list, glides: dict, offset_s: float, rng: np.random.Generator
+) -> None:
     """A mono file of ``n`` samples: the reference glides at their onsets over a faint noise."""
     block = 1 << 20
     with sf.SoundFile(path, "w", fs, 1, "PCM_16") as fh:
@@ -128,16 +130,22 @@ def main() -> None:
         folder = Path(tmp, "M01")
         folder.mkdir()
         playback = Path(tmp, "M01.wav")
-        n_trials = write_session(folder, args.hours, args.sample_rate, args.offset, config, playback,
-                                 args.playback_rate)
+        n_trials = write_session(
+            folder, args.hours, args.sample_rate, args.offset, config, playback, args.playback_rate
+        )
         print(f"recording_hours={args.hours:g}")
         print(f"recording_sample_rate_hz={args.sample_rate}")
         print(f"playback_sample_rate_hz={args.playback_rate}")
         print(f"recording_file_mb={(folder / 'session.wav').stat().st_size / 1e6:.0f}")
         print(f"trials={n_trials}")
         for name in args.paths:
-            code = CHILD.format(src=str(ROOT / "src"), config=str(config_path), folder=str(folder),
-                                sync=PATHS[name], playback=str(playback))
+            code = CHILD.format(
+                src=str(ROOT / "src"),
+                config=str(config_path),
+                folder=str(folder),
+                sync=PATHS[name],
+                playback=str(playback),
+            )
             proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
             if proc.returncode:
                 print(f"alignment_{name}_error={proc.stderr.strip().splitlines()[-1]}")

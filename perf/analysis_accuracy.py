@@ -52,12 +52,20 @@ def accuracy(results: Path, config: dict) -> None:
         d["subject"], d["profile"] = subject, profile
         dr_rows.append(d)
         full = d[d["full"]]
-        rows.append({"subject": subject, "profile": profile, "qualified": bool(subjects.loc[subject, "qualified"]),
-                     "frames": len(e), "median_f0_err_%": 100 * e["rel_error"].median(),
-                     "p95_f0_err_%": 100 * e["rel_error"].quantile(0.95),
-                     "median_f0_err_in_range_%": 100 * e_in["rel_error"].median(),
-                     "full": len(full), "dr_within_0.02_%": 100 * (full["abs_error"] <= 0.02).mean(),
-                     "median_dr_err": full["abs_error"].median()})
+        rows.append(
+            {
+                "subject": subject,
+                "profile": profile,
+                "qualified": bool(subjects.loc[subject, "qualified"]),
+                "frames": len(e),
+                "median_f0_err_%": 100 * e["rel_error"].median(),
+                "p95_f0_err_%": 100 * e["rel_error"].quantile(0.95),
+                "median_f0_err_in_range_%": 100 * e_in["rel_error"].median(),
+                "full": len(full),
+                "dr_within_0.02_%": 100 * (full["abs_error"] <= 0.02).mean(),
+                "median_dr_err": full["abs_error"].median(),
+            }
+        )
     if not rows:
         sys.exit(f"no synthetic subjects with truth.csv under {syn_dir}")
     table = pd.DataFrame(rows)
@@ -74,23 +82,33 @@ def accuracy(results: Path, config: dict) -> None:
     frames = pd.concat(frames)
     full = dr_all[dr_all["full"] & dr_all["subject"].isin(pass_subjects)]
     print()
-    print(f"passing profile: median |f0 error| = {100 * frames.median():.3f} % over {len(frames)} voiced frames "
-          f"(requirement < 1 %)")
-    print(f"passing profile: DR within 0.02 of the true DR for {100 * (full['abs_error'] <= 0.02).mean():.1f} % "
-          f"of {len(full)} full glides (requirement >= 95 %); median |DR error| {full['abs_error'].median():.4f}, "
-          f"95th percentile {full['abs_error'].quantile(0.95):.4f}")
+    print(
+        f"passing profile: median |f0 error| = {100 * frames.median():.3f} % over {len(frames)} voiced frames "
+        f"(requirement < 1 %)"
+    )
+    print(
+        f"passing profile: DR within 0.02 of the true DR for {100 * (full['abs_error'] <= 0.02).mean():.1f} % "
+        f"of {len(full)} full glides (requirement >= 95 %); median |DR error| {full['abs_error'].median():.4f}, "
+        f"95th percentile {full['abs_error'].quantile(0.95):.4f}"
+    )
     fullness_agree = (dr_all["full"] == dr_all["true_full"]).mean()
-    print(f"fullness from extracted f0 agrees with fullness of the true f0 for {100 * fullness_agree:.1f} % "
-          f"of {len(dr_all)} glides")
+    print(
+        f"fullness from extracted f0 agrees with fullness of the true f0 for {100 * fullness_agree:.1f} % "
+        f"of {len(dr_all)} glides"
+    )
     wrong = table[(table["profile"] == "pass") != table["qualified"]]
-    print(f"qualification: {int(table['qualified'].sum())} qualified, {int((~table['qualified']).sum())} "
-          f"disqualified; disagreeing with the profile: {', '.join(wrong['subject']) or 'none'}")
+    print(
+        f"qualification: {int(table['qualified'].sum())} qualified, {int((~table['qualified']).sum())} "
+        f"disqualified; disagreeing with the profile: {', '.join(wrong['subject']) or 'none'}"
+    )
     for subject in table.loc[~table["qualified"], "subject"]:
         print(f"  {subject}: {subjects.loc[subject, 'reason']}")
     summary = pd.read_csv(results / "glides" / "summary.csv")
     q = summary[(summary["subject"] == "qualified") & (summary["vowel"] == "all")].iloc[0]
-    print(f"glides of qualified subjects: {q['recorded']} recorded, {q['full']} full, {q['excluded']} excluded, "
-          f"{q['included']} reach the statistics")
+    print(
+        f"glides of qualified subjects: {q['recorded']} recorded, {q['full']} full, {q['excluded']} excluded, "
+        f"{q['included']} reach the statistics"
+    )
 
 
 def speed() -> None:
@@ -109,8 +127,10 @@ def speed() -> None:
         t0 = time.perf_counter()
         duration_ratio_batch(t, f)
         batch.append((time.perf_counter() - t0) / len(f))
-    print(f"duration_ratio on {t.size} frames: median {1e6 * np.median(single):.1f} us per call; "
-          f"duration_ratio_batch: median {1e6 * np.median(batch):.1f} us per glide")
+    print(
+        f"duration_ratio on {t.size} frames: median {1e6 * np.median(single):.1f} us per call; "
+        f"duration_ratio_batch: median {1e6 * np.median(batch):.1f} us per glide"
+    )
 
 
 if __name__ == "__main__":

@@ -39,9 +39,9 @@ import numpy as np
 import pandas as pd
 
 from modallock.config import load_config
+from modallock.formants.accuracy import vtl_glides as glides_of_run
 from modallock.formants.stage import subject_glides
 from modallock.formants.subject import GlideAudio, subject_formants
-from modallock.formants.accuracy import vtl_glides as glides_of_run
 
 #: JD3's vowel shapes of the VTL set (German [a e i o u ø]).
 VTL_SHAPES = ("a", "e", "i", "o", "u", "2")
@@ -66,8 +66,15 @@ def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, lis
             continue
         meta = json.loads((folder / "subject.json").read_text())
         c0 = time.process_time()
-        glides = subject_glides(subject, folder, config["recordings"], config["stimuli"], config["analysis"]["window"],
-                                config["analysis"]["exclusion"]["clip_level"], f0_csv)
+        glides = subject_glides(
+            subject,
+            folder,
+            config["recordings"],
+            config["stimuli"],
+            config["analysis"]["window"],
+            config["analysis"]["exclusion"]["clip_level"],
+            f0_csv,
+        )
         c1 = time.process_time()
         sweep = subject_formants(subject, glides, cfg, config["seed"], ("sweep",))
         c2 = time.process_time()
@@ -85,8 +92,10 @@ def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, lis
         high["truth_hz"] = high["vowel"].map(truth)
         high["profile"] = meta["profile"]
         highs.append(high)
-        print(f"# {subject} ({meta['profile']}): cpu read {c1 - c0:.2f} s, sweep {c2 - c1:.2f} s, "
-              f"burg {c3 - c2:.2f} s", file=sys.stderr)
+        print(
+            f"# {subject} ({meta['profile']}): cpu read {c1 - c0:.2f} s, sweep {c2 - c1:.2f} s, burg {c3 - c2:.2f} s",
+            file=sys.stderr,
+        )
     return tables, highs, times
 
 
@@ -98,13 +107,26 @@ def insilico_tables(results: Path, config: dict, gain: str) -> tuple[list, list]
     tables, highs = [], []
     for rec in sorted((folder / "recordings").iterdir()):
         meta = json.loads((rec / "subject.json").read_text())
-        glides = subject_glides(rec.name, rec, config["recordings"], config["stimuli"], config["analysis"]["window"],
-                                config["analysis"]["exclusion"]["clip_level"], folder / "f0" / f"{rec.name}.csv")
+        glides = subject_glides(
+            rec.name,
+            rec,
+            config["recordings"],
+            config["stimuli"],
+            config["analysis"]["window"],
+            config["analysis"]["exclusion"]["clip_level"],
+            folder / "f0" / f"{rec.name}.csv",
+        )
         truth = meta["voice"]["f1_hz"]
-        tables.append(subject_formants(rec.name, glides, cfg, config["seed"]).assign(
-            truth_hz=lambda d: d["vowel"].map(truth)))
-        highs.append(subject_formants(rec.name, above(glides, HIGH_F0_HZ), cfg, config["seed"]).assign(
-            truth_hz=lambda d: d["vowel"].map(truth)))
+        tables.append(
+            subject_formants(rec.name, glides, cfg, config["seed"]).assign(
+                truth_hz=lambda d, truth=truth: d["vowel"].map(truth)
+            )
+        )
+        highs.append(
+            subject_formants(rec.name, above(glides, HIGH_F0_HZ), cfg, config["seed"]).assign(
+                truth_hz=lambda d, truth=truth: d["vowel"].map(truth)
+            )
+        )
         print(f"# {rec.name}: F1 {truth}", file=sys.stderr)
     return tables, highs
 
@@ -120,11 +142,25 @@ def vtl_glides(config: dict, cache: Path) -> dict:
         if not path.is_file():
             run = run_vtl(f"formants_{shape}", {"tract_shape": shape, **VTL_RUN}, config["simulator"]["vtl"])
             tr = run.trajectory
-            np.savez(path, audio=run.audio, fs=run.sample_rate_hz, f1=run.f1_hz, t=tr["run_time_s"].to_numpy(),
-                     f0=tr["f0_hz"].to_numpy(float), direction=tr["direction"].to_numpy().astype(str))
+            np.savez(
+                path,
+                audio=run.audio,
+                fs=run.sample_rate_hz,
+                f1=run.f1_hz,
+                t=tr["run_time_s"].to_numpy(),
+                f0=tr["f0_hz"].to_numpy(float),
+                direction=tr["direction"].to_numpy().astype(str),
+            )
         z = np.load(path)
-        glides = glides_of_run(z["audio"], float(z["fs"]), shape, z["t"], z["f0"], z["direction"],
-                               config["analysis"]["exclusion"]["clip_level"])
+        glides = glides_of_run(
+            z["audio"],
+            float(z["fs"]),
+            shape,
+            z["t"],
+            z["f0"],
+            z["direction"],
+            config["analysis"]["exclusion"]["clip_level"],
+        )
         out[shape] = (float(z["f1"]), glides)
     return out
 
@@ -169,7 +205,9 @@ def report(name: str, table: pd.DataFrame, high: pd.DataFrame) -> None:
         hp = h[(h["method"] == method) & h["trial"].isna()]
         print(f"{name}.f0_above_{HIGH_F0_HZ:.0f}.pooled.{method}.n={hp['f1_hz'].notna().sum()}")
         print(f"{name}.f0_above_{HIGH_F0_HZ:.0f}.pooled.{method}.median_abs_error_pct={hp['abs_err_pct'].median():.3f}")
-        print(f"{name}.f0_above_{HIGH_F0_HZ:.0f}.pooled.{method}.p90_abs_error_pct={hp['abs_err_pct'].quantile(0.9):.3f}")
+        print(
+            f"{name}.f0_above_{HIGH_F0_HZ:.0f}.pooled.{method}.p90_abs_error_pct={hp['abs_err_pct'].quantile(0.9):.3f}"
+        )
     hp = h[h["trial"].isna()].groupby("method")["abs_err_pct"].median()
     print(f"{name}.f0_above_{HIGH_F0_HZ:.0f}.burg_over_sweep_median_error={hp['burg'] / hp['sweep']:.1f}")
 
@@ -181,8 +219,10 @@ def main() -> None:
     ap.add_argument("--vtl-cache", type=Path, default=Path("/tmp/modallock_formants_vtl"))
     ap.add_argument("--no-vtl", action="store_true")
     ap.add_argument("--conditional", action="store_true")
-    ap.add_argument("--insilico-gain", help="also the in-silico singers of this gain label (after "
-                                            "`snakemake --cores 2 insilico`), e.g. 0")
+    ap.add_argument(
+        "--insilico-gain",
+        help="also the in-silico singers of this gain label (after `snakemake --cores 2 insilico`), e.g. 0",
+    )
     ap.add_argument("--only-insilico", action="store_true", help="skip the synthetic cohort and VTL")
     args = ap.parse_args()
     if args.conditional:  # no pooled resamples reach the glides' bootstrap

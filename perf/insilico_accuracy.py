@@ -29,7 +29,6 @@ from modallock.config import load_config
 from modallock.insilico.accuracy import gain_accuracy
 from modallock.insilico.labels import gain_label
 
-
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", default="results", type=Path)

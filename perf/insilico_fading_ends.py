@@ -36,5 +36,7 @@ if __name__ == "__main__":
         cols = ["praat_later_ms", "truth_end_db", "praat_end_db"]
         print("median " + "  ".join(f"{c}={ends[c].median():.1f}" for c in cols))
         print("range  " + "  ".join(f"{c}=[{ends[c].min():.1f}, {ends[c].max():.1f}]" for c in cols))
-        print(f"analysis DR minus the simulator's: [{(ends['dr'] - ends['true_dr']).min():.3f}, "
-              f"{(ends['dr'] - ends['true_dr']).max():.3f}] over {len(ends)} full glides")
+        print(
+            f"analysis DR minus the simulator's: [{(ends['dr'] - ends['true_dr']).min():.3f}, "
+            f"{(ends['dr'] - ends['true_dr']).max():.3f}] over {len(ends)} full glides"
+        )

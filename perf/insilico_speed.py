@@ -37,9 +37,12 @@ if __name__ == "__main__":
     if args.source:
         config["insilico"]["source"] = args.source
     cal = calibrate(variant_config(config["simulator"], "paper"))
-    trials = make_trial_list(args.blocks, seed=int(config["insilico"]["seed"]),
-                             max_search_nodes=config["trials"]["max_search_nodes"],
-                             **constraints_from_config(config["trials"]))
+    trials = make_trial_list(
+        args.blocks,
+        seed=int(config["insilico"]["seed"]),
+        max_search_nodes=config["trials"]["max_search_nodes"],
+        **constraints_from_config(config["trials"]),
+    )
     sing_session(trials.head(2), 1, args.gain, config, cal)  # warm-up: imports, cached loops
     wall, cpu = [], []
     for r in range(args.repeats):
@@ -48,8 +51,12 @@ if __name__ == "__main__":
         wall.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
     audio_s = s["truth"]["intention_hz"].notna().sum() * 0.005
-    print(f"source {config['insilico']['source']}, g = {args.gain:g}/s, {len(trials)} glides "
-          f"({audio_s:.0f} s voiced), {args.repeats} repeats, load average {os.getloadavg()[0]:.1f}")
-    print(f"one singer: median wall {np.median(wall):.1f} s, median CPU {np.median(cpu):.1f} s "
-          f"(requirement < 60 s on one core)")
+    print(
+        f"source {config['insilico']['source']}, g = {args.gain:g}/s, {len(trials)} glides "
+        f"({audio_s:.0f} s voiced), {args.repeats} repeats, load average {os.getloadavg()[0]:.1f}"
+    )
+    print(
+        f"one singer: median wall {np.median(wall):.1f} s, median CPU {np.median(cpu):.1f} s "
+        f"(requirement < 60 s on one core)"
+    )
     print(f"singer_seconds={np.median(wall):.2f} singer_cpu_seconds={np.median(cpu):.2f}")

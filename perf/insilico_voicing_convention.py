@@ -30,18 +30,34 @@ def main() -> None:
     parser.add_argument("--results", default="results", type=Path)
     parser.add_argument("--config", default="config/config.yaml", type=Path)
     parser.add_argument("--gain", type=float, default=0.0)
-    parser.add_argument("--amplitudes", type=float, nargs="+", default=[0.02, 0.005, 0.0005],
-                        help="half peak-to-peak openings (mm) to judge the truth's voice by instead")
+    parser.add_argument(
+        "--amplitudes",
+        type=float,
+        nargs="+",
+        default=[0.02, 0.005, 0.0005],
+        help="half peak-to-peak openings (mm) to judge the truth's voice by instead",
+    )
     args = parser.parse_args()
     config = load_config(args.config)
     folder = args.results / "insilico" / f"g{gain_label(args.gain)}"
     if not (folder / "glides" / "all.csv").is_file():
         sys.exit(f"{folder}/glides/all.csv is missing; run `snakemake --cores 2 insilico` first")
     rows = [{"truth voiced by": "level (truth.csv)", **gain_accuracy(folder, config)}]
-    rows += [{"truth voiced by": f"amplitude >= {a:g} mm", **gain_accuracy(folder, config, min_amplitude_mm=a)}
-             for a in args.amplitudes]
-    cols = ["truth voiced by", "full_glides", "dr_within_0.02_%", "median_dr_err", "median_f0_err_%",
-            "p95_f0_err_%", "simulator_voiced_%", "sim_full_i", "sim_full_a"]
+    rows += [
+        {"truth voiced by": f"amplitude >= {a:g} mm", **gain_accuracy(folder, config, min_amplitude_mm=a)}
+        for a in args.amplitudes
+    ]
+    cols = [
+        "truth voiced by",
+        "full_glides",
+        "dr_within_0.02_%",
+        "median_dr_err",
+        "median_f0_err_%",
+        "p95_f0_err_%",
+        "simulator_voiced_%",
+        "sim_full_i",
+        "sim_full_a",
+    ]
     pd.set_option("display.width", 250)
     print(pd.DataFrame(rows)[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     print(f"gain {args.gain:g}/s; requirement: DR within 0.02 for >= 95 % of full glides")

@@ -63,7 +63,6 @@ from modallock.config import load_config  # noqa: E402
 from modallock.stimuli.trials import make_trial_list  # noqa: E402
 from modallock.synthetic import write_subject  # noqa: E402
 
-
 #: Denoising experiments (``--denoise``): name -> (over-subtraction, spectral floor), None = none;
 #: ``berouti`` takes the over-subtraction from each frame's SNR.
 SUBTRACTION = {"none": None, "boll": (2.0, 0.02), "boll4": (4.0, 0.01), "berouti": ("snr", 0.02)}
@@ -142,8 +141,12 @@ def main() -> None:
         cases = lab_cases(x, fs, args.seed)
         cases["clean"] = x
         if args.denoise:
-            cases = {f"{name}.{m}": denoised(cases[name], fs, m) for m in args.denoise for name in cases
-                     if not args.cases or name in args.cases}
+            cases = {
+                f"{name}.{m}": denoised(cases[name], fs, m)
+                for m in args.denoise
+                for name in cases
+                if not args.cases or name in args.cases
+            }
         if args.before is None and not args.denoise:
             from modallock.analysis.conditioning import highpassed
 

@@ -39,8 +39,10 @@ def main() -> None:
     f0 = np.stack([jump_pattern_f0(time_s, x, 100.0, 3.0) for x in rng.normal(300.0, 50.0, m)])
     duration_ratio_batch(time_s, f0[:2])  # compile
     t = median_time(lambda: duration_ratio_batch(time_s, f0), 3)
-    print(f"sampled, duration_ratio_batch:     {m} tokens x {frames} frames in {t:.3f} s "
-          f"(median of 3) -> {t * n / m:.0f} s per million, rendering not counted")
+    print(
+        f"sampled, duration_ratio_batch:     {m} tokens x {frames} frames in {t:.3f} s "
+        f"(median of 3) -> {t * n / m:.0f} s per million, rendering not counted"
+    )
 
 
 if __name__ == "__main__":

@@ -32,19 +32,36 @@ PROJECT = Path(__file__).resolve().parents[1]
 
 #: The functions of simulator/diagnostics.py that make the verdict.
 VERDICT_FUNCTIONS = (
-    "interval_mean_power", "work_j", "_windows", "power_ratios", "windowed_rms", "particle_velocity",
-    "bernoulli_limit", "driven_velocity_ratio", "fold_overlap_max_mm",
-    "beta_limit_fraction", "chaos_difference", "voicing_flips", "track_difference", "_same_frames",
-    "step_difference", "failed_limits", "glide_verdict",
+    "interval_mean_power",
+    "work_j",
+    "_windows",
+    "power_ratios",
+    "windowed_rms",
+    "particle_velocity",
+    "bernoulli_limit",
+    "driven_velocity_ratio",
+    "fold_overlap_max_mm",
+    "beta_limit_fraction",
+    "chaos_difference",
+    "voicing_flips",
+    "track_difference",
+    "_same_frames",
+    "step_difference",
+    "failed_limits",
+    "glide_verdict",
 )
 
 #: referee: (mutmut's results file under mutants/, the mutant-name patterns)
 REFEREES = {
     "dr": ("src/modallock/dr.py.meta", ["modallock.dr.*"]),
-    "glide_fullness": ("src/modallock/analysis/glides.py.meta",
-                       ["modallock.analysis.glides.x_glide_fullness__mutmut_*"]),
-    "physics_verdict": ("src/modallock/simulator/diagnostics.py.meta",
-                        [f"modallock.simulator.diagnostics.x_{f}__mutmut_*" for f in VERDICT_FUNCTIONS]),
+    "glide_fullness": (
+        "src/modallock/analysis/glides.py.meta",
+        ["modallock.analysis.glides.x_glide_fullness__mutmut_*"],
+    ),
+    "physics_verdict": (
+        "src/modallock/simulator/diagnostics.py.meta",
+        [f"modallock.simulator.diagnostics.x_{f}__mutmut_*" for f in VERDICT_FUNCTIONS],
+    ),
 }
 
 
@@ -79,8 +96,9 @@ def main() -> None:
     if not args.report:
         patterns = [p for _, pats in REFEREES.values() for p in pats]
         env = dict(os.environ, NUMBA_DISABLE_JIT="1")
-        subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", "1", *patterns], cwd=PROJECT,
-                       env=env, check=True)
+        subprocess.run(
+            [sys.executable, "-m", "mutmut", "run", "--max-children", "1", *patterns], cwd=PROJECT, env=env, check=True
+        )
     report()
 
 

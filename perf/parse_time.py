@@ -25,8 +25,13 @@ from pathlib import Path
 PROJECT = Path(__file__).resolve().parents[1]
 
 #: the package modules the rule files import when the workflow is parsed
-PARSE_TIME_MODULES = ("modallock.analysis.recordings", "modallock.codeinputs", "modallock.sheets",
-                      "modallock.report.provenance", "modallock.provenance")
+PARSE_TIME_MODULES = (
+    "modallock.analysis.recordings",
+    "modallock.codeinputs",
+    "modallock.sheets",
+    "modallock.report.provenance",
+    "modallock.provenance",
+)
 
 
 def wall(cmd, cwd, env) -> float:

@@ -51,8 +51,16 @@ def measure(out: Path) -> dict[str, float]:
     sim = variant_config(sim_cfg, "paper")
     spec = paper_glides(sim)["oe_rise"]
     physics = simulate_checked(sim, spec, calibration, VowelModel(sim, spec.vowel))[4]
-    run_population(out / "calibration.csv", out / "predicted_population.csv", out / "predicted_effect.csv",
-                   out / "predicted_effect.png", sim_cfg, cfg["stimuli"], cfg["analysis"]["dr"], "interactive")
+    run_population(
+        out / "calibration.csv",
+        out / "predicted_population.csv",
+        out / "predicted_effect.csv",
+        out / "predicted_effect.png",
+        sim_cfg,
+        cfg["stimuli"],
+        cfg["analysis"]["dr"],
+        "interactive",
+    )
     tables = {"physics": physics, "effect": pd.read_csv(out / "predicted_effect.csv").iloc[0]}
     return {name: float(tables[table][column]) for name, (_, _, table, column) in CLAIMS.items()}
 

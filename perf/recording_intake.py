@@ -44,12 +44,22 @@ def memory(minutes: float, config: dict, folder: Path) -> None:
             m = min(1 << 20, n - start)
             fh.write(rng.normal(0, 0.01, (m, 2)))
     conds = [("a", "rise", "fast"), ("i", "fall", "slow")]
-    pd.DataFrame([{"trial": i + 1, "vowel": conds[i % 2][0], "direction": conds[i % 2][1], "speed": conds[i % 2][2],
-                   "glide_onset_s": round(o, 3)} for i, o in enumerate(onsets)]).to_csv(folder / "trials.csv",
-                                                                                         index=False)
+    pd.DataFrame(
+        [
+            {
+                "trial": i + 1,
+                "vowel": conds[i % 2][0],
+                "direction": conds[i % 2][1],
+                "speed": conds[i % 2][2],
+                "glide_onset_s": round(o, 3),
+            }
+            for i, o in enumerate(onsets)
+        ]
+    ).to_csv(folder / "trials.csv", index=False)
     size_mb = (folder / "session.wav").stat().st_size / 1e6
-    rec = load_recording("M01", folder, {**config["recordings"], "channel": 1}, config["stimuli"],
-                         config["analysis"]["window"])
+    rec = load_recording(
+        "M01", folder, {**config["recordings"], "channel": 1}, config["stimuli"], config["analysis"]["window"]
+    )
     tracemalloc.start()
     with sf.SoundFile(str(folder / "session.wav")) as fh:
         total = 0
@@ -72,17 +82,26 @@ def memory(minutes: float, config: dict, folder: Path) -> None:
 
 def alignment(config: dict, repeats: int) -> None:
     sys.path.insert(0, str(ROOT))
-    from tests.analysis.test_alignment import ORDER, make_recording  # the tests' synthetic session
     from modallock.stimuli.session import schedule, session_playback
     from modallock.stimuli.sounds import GlideSpec, cue, reference_glide
+    from tests.analysis.test_alignment import ORDER, make_recording  # the tests' synthetic session
 
     fs = 16000
     stimuli_cfg = {**config["stimuli"], "sample_rate_hz": fs}
-    trial_list = pd.DataFrame([{"trial": i, "block": 1, "vowel": c.vowel, "direction": c.direction,
-                                "speed": c.speed} for i, c in enumerate(ORDER, start=1)])
+    trial_list = pd.DataFrame(
+        [
+            {"trial": i, "block": 1, "vowel": c.vowel, "direction": c.direction, "speed": c.speed}
+            for i, c in enumerate(ORDER, start=1)
+        ]
+    )
     cues = {(v, d): cue(v, d, stimuli_cfg, ROOT) for v in ("a", "i") for d in ("rise", "fall")}
-    glides = {(d, s): reference_glide(GlideSpec.from_config(stimuli_cfg, d, s), fs, stimuli_cfg["amplitude"],
-                                      stimuli_cfg["glide"]["ramp_s"]) for d in ("rise", "fall") for s in ("fast", "slow")}
+    glides = {
+        (d, s): reference_glide(
+            GlideSpec.from_config(stimuli_cfg, d, s), fs, stimuli_cfg["amplitude"], stimuli_cfg["glide"]["ramp_s"]
+        )
+        for d in ("rise", "fall")
+        for s in ("fast", "slow")
+    }
     play = session_playback(trial_list, cues, glides, stimuli_cfg, config["session"]).astype(np.float64)
     session = (play, schedule(trial_list, stimuli_cfg, config["session"]), stimuli_cfg)
     grid = [(o, d) for o in (0.3, 2.0, 7.5, 20.0) for d in (-100.0, 0.0, 100.0)]
@@ -106,8 +125,10 @@ def alignment(config: dict, repeats: int) -> None:
             print(f"{method}_drift_error_ppm_median={np.median(err_d):.2f}")
             print(f"{method}_drift_error_ppm_max={np.max(err_d):.2f}")
             print(f"{method}_estimate_s_median={np.median(times):.2f}")
-    print(f"alignment_grid=offsets 0.3,2,7.5,20 s x drifts -100,0,+100 ppm; 12-trial session of "
-          f"{len(play) / fs:.0f} s at {fs} Hz")
+    print(
+        f"alignment_grid=offsets 0.3,2,7.5,20 s x drifts -100,0,+100 ppm; 12-trial session of "
+        f"{len(play) / fs:.0f} s at {fs} Hz"
+    )
 
 
 def main() -> None:

@@ -35,21 +35,26 @@ def main() -> None:
         j = analyse_glide(traj, model.f1_hz, sim["jumps"])
         line = f"{name:14s} F1 {model.f1_hz:4.0f} voiced {voiced.mean():.2f}"
         if voiced.any():
-            line += (f" over f̃0 {ft[voiced].min():.0f}-{ft[voiced].max():.0f} Hz, f0 {np.nanmin(f0):.0f}-"
-                     f"{np.nanmax(f0):.0f} Hz, median f0/f̃0 {np.median(f0[voiced] / ft[voiced]):.3f}, "
-                     f"f0/F1 {np.median(f0[voiced]) / model.f1_hz:.3f}")
+            line += (
+                f" over f̃0 {ft[voiced].min():.0f}-{ft[voiced].max():.0f} Hz, f0 {np.nanmin(f0):.0f}-"
+                f"{np.nanmax(f0):.0f} Hz, median f0/f̃0 {np.median(f0[voiced] / ft[voiced]):.3f}, "
+                f"f0/F1 {np.median(f0[voiced]) / model.f1_hz:.3f}"
+            )
         line += f"; jumps {j['n_jumps']}"
         if j["n_jumps"]:
-            line += (f" first {j['jump_from_hz']:.0f} -> {j['jump_to_hz']:.0f} Hz at f̃0 {j.get('jump_f_tilde_hz', np.nan):.0f},"
-                     f" lock {j['lock_f0_hz']:.0f} Hz ({j['lock_f0_hz'] / model.f1_hz:.3f} F1)")
+            line += (
+                f" first {j['jump_from_hz']:.0f} -> {j['jump_to_hz']:.0f} Hz at f̃0 {j.get('jump_f_tilde_hz', np.nan):.0f},"
+                f" lock {j['lock_f0_hz']:.0f} Hz ({j['lock_f0_hz'] / model.f1_hz:.3f} F1)"
+            )
         print(line, flush=True)
         if "-" in name:
             predicted.append(traj.assign(f1_hz=model.f1_hz))
     if predicted:
         import pandas as pd
 
-        table = predicted_dr_table(pd.concat(predicted), float(cfg["stimuli"]["glide"]["f_low_hz"]),
-                                   cfg["analysis"]["dr"])
+        table = predicted_dr_table(
+            pd.concat(predicted), float(cfg["stimuli"]["glide"]["f_low_hz"]), cfg["analysis"]["dr"]
+        )
         print(table.to_string(index=False))
 
 

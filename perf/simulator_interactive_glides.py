@@ -43,9 +43,11 @@ def main() -> None:
     over = yaml.safe_load(args.override) or {}
     if args.p_sub:
         over = deep_merge(over, {"flow": {"subglottal_pressure_pa": args.p_sub}})
-    sim_cfg = dict(sim_cfg, variants=dict(sim_cfg["variants"],
-                                          **{args.source: deep_merge(sim_cfg["variants"][args.source], over)}),
-                   two_mass=deep_merge(sim_cfg["two_mass"], yaml.safe_load(args.two_mass) or {}))
+    sim_cfg = dict(
+        sim_cfg,
+        variants=dict(sim_cfg["variants"], **{args.source: deep_merge(sim_cfg["variants"][args.source], over)}),
+        two_mass=deep_merge(sim_cfg["two_mass"], yaml.safe_load(args.two_mass) or {}),
+    )
     sim = variant_config(sim_cfg, args.source)
     # the interactive variant uses the paper variant's f̃0(P), twomass its own, as the workflow does
     cal = calibrate(sim if args.source == "twomass" else sim_cfg)
@@ -64,13 +66,16 @@ def main() -> None:
             continue
         voiced = float(np.mean(np.isfinite(traj["f0_hz"].to_numpy(float))))
         lock = jumps["lock_f0_hz"] / jumps["f1_hz"] if jumps["n_jumps"] else np.nan
-        print(f"{name:16s} F1 {model.f1_hz:5.0f} pr {ph['power_ratio']:.2f} pc {ph['pc_rms_over_psub_max']:.2f} "
-              f"v {ph['velocity_over_bernoulli_max']:.2f} vd {ph['velocity_over_drive_max']:.2f} "
-              f"ov {ph['fold_overlap_max_mm']:.3f} z {ph['damping_ratio_max']:.3f} "
-              f"chaos {ph['chaos_f0_diff_hz']:.1f} flips {ph['chaos_voicing_flips']} step {ph['step_jump_diff_hz']:.1f} "
-              f"step f0 {ph['step_f0_diff_hz']:.1f} mismatch {ph['step_voicing_mismatch']:.3f} voiced {voiced:.2f} "
-              f"jumps {jumps['n_jumps']} {jumps['jump_from_hz']:.0f}->{jumps['jump_to_hz']:.0f} lock/F1 {lock:.3f} "
-              f"| {ph['failed'] or 'PASS'}", flush=True)
+        print(
+            f"{name:16s} F1 {model.f1_hz:5.0f} pr {ph['power_ratio']:.2f} pc {ph['pc_rms_over_psub_max']:.2f} "
+            f"v {ph['velocity_over_bernoulli_max']:.2f} vd {ph['velocity_over_drive_max']:.2f} "
+            f"ov {ph['fold_overlap_max_mm']:.3f} z {ph['damping_ratio_max']:.3f} "
+            f"chaos {ph['chaos_f0_diff_hz']:.1f} flips {ph['chaos_voicing_flips']} step {ph['step_jump_diff_hz']:.1f} "
+            f"step f0 {ph['step_f0_diff_hz']:.1f} mismatch {ph['step_voicing_mismatch']:.3f} voiced {voiced:.2f} "
+            f"jumps {jumps['n_jumps']} {jumps['jump_from_hz']:.0f}->{jumps['jump_to_hz']:.0f} lock/F1 {lock:.3f} "
+            f"| {ph['failed'] or 'PASS'}",
+            flush=True,
+        )
         rows.append(dict(ph, voiced=voiced))
     table = pd.DataFrame(rows)
     if len(table):

@@ -22,9 +22,16 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     cfg = load_config()
     run_calibration(out / "calibration.csv", cfg["simulator"], "paper")
-    pop = run_population(out / "calibration.csv", out / "predicted_population.csv", out / "predicted_effect.csv",
-                         out / "predicted_effect.png", cfg["simulator"], cfg["stimuli"], cfg["analysis"]["dr"],
-                         "interactive")
+    pop = run_population(
+        out / "calibration.csv",
+        out / "predicted_population.csv",
+        out / "predicted_effect.csv",
+        out / "predicted_effect.png",
+        cfg["simulator"],
+        cfg["stimuli"],
+        cfg["analysis"]["dr"],
+        "interactive",
+    )
     print(pop.groupby("vowel")["dr"].describe().to_string())
     print((out / "predicted_effect.csv").read_text())
 

@@ -33,8 +33,14 @@ SETTLE_S, RUN_S, REST_MM = 0.3, 0.5, 0.005
 def main() -> None:
     sim = variant_config(load_config()["simulator"], "interactive")
     for h0, zeta, k_h, p_sub in itertools.product(H0_MM, ZETA, K_HERTZ, P_SUB_PA):
-        s = deep_merge(sim, {"folds": {"h0_mm": h0, "hertz_n_m1_5": k_h}, "flow": {"subglottal_pressure_pa": p_sub},
-                             "damping": {"mode": "damping_ratio", "damping_ratio": zeta}})
+        s = deep_merge(
+            sim,
+            {
+                "folds": {"h0_mm": h0, "hertz_n_m1_5": k_h},
+                "flow": {"subglottal_pressure_pa": p_sub},
+                "damping": {"mode": "damping_ratio", "damping_ratio": zeta},
+            },
+        )
         model = VowelModel(s, "oe")
         cells = []
         for p in P_VALUES:
@@ -46,9 +52,11 @@ def main() -> None:
                 cells.append("none")
                 continue
             v = diagnostics.particle_velocity(flow, op, model.folds.width_m, 0.0).max()
-            cells.append(f"f0 {steady_f0(op, model.dt):.0f} a {amp:.2f} ov {diagnostics.fold_overlap_max_mm(op):.2f} "
-                         f"v {v / diagnostics.bernoulli_limit(p_sub, model.rho):.2f} "
-                         f"pc {np.sqrt(np.mean(p_c ** 2)) / p_sub:.2f}")
+            cells.append(
+                f"f0 {steady_f0(op, model.dt):.0f} a {amp:.2f} ov {diagnostics.fold_overlap_max_mm(op):.2f} "
+                f"v {v / diagnostics.bernoulli_limit(p_sub, model.rho):.2f} "
+                f"pc {np.sqrt(np.mean(p_c**2)) / p_sub:.2f}"
+            )
         print(f"H0={h0:g} zeta={zeta:g} k_H={k_h:g} p_sub={p_sub:g} | " + " | ".join(cells), flush=True)
 
 

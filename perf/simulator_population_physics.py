@@ -36,11 +36,14 @@ def main() -> None:
                 ph = simulate_checked(s, spec, cal, model)[4]
                 n += 1
                 n_pass += bool(ph["passes"])
-                print(f"draw {d.draw} F1[i] {d.f1_i_hz:.0f} p_sub {d.p_sub_pa:.0f} {name:12s} F1 {model.f1_hz:4.0f} "
-                      f"pc {ph['pc_rms_over_psub_max']:.2f} v {ph['velocity_over_bernoulli_max']:.2f} "
-                      f"ov {ph['fold_overlap_max_mm']:.3f} chaos {ph['chaos_f0_diff_hz']:.1f} "
-                      f"step {ph['step_jump_diff_hz']:.1f} step f0 {ph['step_f0_diff_hz']:.1f} "
-                      f"mismatch {ph['step_voicing_mismatch']:.3f} | {ph['failed'] or 'PASS'}", flush=True)
+                print(
+                    f"draw {d.draw} F1[i] {d.f1_i_hz:.0f} p_sub {d.p_sub_pa:.0f} {name:12s} F1 {model.f1_hz:4.0f} "
+                    f"pc {ph['pc_rms_over_psub_max']:.2f} v {ph['velocity_over_bernoulli_max']:.2f} "
+                    f"ov {ph['fold_overlap_max_mm']:.3f} chaos {ph['chaos_f0_diff_hz']:.1f} "
+                    f"step {ph['step_jump_diff_hz']:.1f} step f0 {ph['step_f0_diff_hz']:.1f} "
+                    f"mismatch {ph['step_voicing_mismatch']:.3f} | {ph['failed'] or 'PASS'}",
+                    flush=True,
+                )
     print(f"passes {n_pass}/{n}")
 
 

@@ -67,10 +67,12 @@ def evaluate(args: tuple[dict, str]) -> str:
     sustain = min(c.value for c in checks if c.name.endswith("least amplitude / target"))
     dev = max(c.value for c in checks if c.name.endswith("max |f0/f_tilde - 1|"))
     failed = [c.name for c in checks if not c.passed]
-    return (f"{label:<48} {'pass' if not failed else 'FAIL'}  "
-            f"jump_hz={by_name['rise: jump_to - jump_from (Hz)'].value:.1f}  sustain={sustain:.3f}  "
-            f"nofb_dev={dev:.4f}  phi_u_hz={rise['phi_hz']:.1f}  phi_d_hz={fall['phi_hz']:.1f}  "
-            f"release_hz={fall['release_f_tilde_hz']:.1f}" + (f"  failed: {'; '.join(failed)}" if failed else ""))
+    return (
+        f"{label:<48} {'pass' if not failed else 'FAIL'}  "
+        f"jump_hz={by_name['rise: jump_to - jump_from (Hz)'].value:.1f}  sustain={sustain:.3f}  "
+        f"nofb_dev={dev:.4f}  phi_u_hz={rise['phi_hz']:.1f}  phi_d_hz={fall['phi_hz']:.1f}  "
+        f"release_hz={fall['release_f_tilde_hz']:.1f}" + (f"  failed: {'; '.join(failed)}" if failed else "")
+    )
 
 
 def main() -> None:

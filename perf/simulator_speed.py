@@ -33,9 +33,9 @@ import numpy as np
 from numba import njit
 
 from modallock.config import load_config
-from modallock.simulator.sources import paper
-from modallock.simulator.model import VowelModel, variant_config
 from modallock.simulator.folds import rk4_step
+from modallock.simulator.model import VowelModel, variant_config
+from modallock.simulator.sources import paper
 from modallock.simulator.tract import cn_step, modal_step
 
 
@@ -65,47 +65,78 @@ def main() -> None:
         walls.append(time.perf_counter() - t0)
         cpus.append(time.process_time() - c0)
     med, cpu = statistics.median(walls), statistics.median(cpus)
-    print(f"{args.duration:g} s glide, N = {sim['n_elements']}, dt = {dt * 1e6:g} µs, {n} steps: median wall "
-          f"{med:.3f} s (fastest {min(walls):.3f}, slowest {max(walls):.3f}), CPU {cpu:.3f} s over {args.repeats} "
-          f"runs ({med / n * 1e6:.3f} µs/step wall, {cpu / n * 1e6:.3f} µs/step CPU; wall > CPU means the core "
-          f"was shared)")
+    print(
+        f"{args.duration:g} s glide, N = {sim['n_elements']}, dt = {dt * 1e6:g} µs, {n} steps: median wall "
+        f"{med:.3f} s (fastest {min(walls):.3f}, slowest {max(walls):.3f}), CPU {cpu:.3f} s over {args.repeats} "
+        f"runs ({med / n * 1e6:.3f} µs/step wall, {cpu / n * 1e6:.3f} µs/step CPU; wall > CPU means the core "
+        f"was shared)"
+    )
 
     # breakdown: each element's compiled step alone, in a compiled loop of n steps
     fp, cn = model.folds, model.cn
     psi, pi = np.zeros(model.fem.n_nodes), np.zeros(model.fem.n_nodes)
     work = np.empty_like(psi)
-    targs = (cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub, cn.s_cprime, cn.s_inv, cn.s_low, dt, cn.c2,
-             cn.source_gain, work)
-    fargs = (np.linalg.inv(fp.mass), fp.stiffness, fp.g_m, fp.h0_m, model.c_iner * fp.width_m * fp.h1_m,
-             model.c_g, model.p_sub, 0.5 * model.rho * fp.width_m * fp.length_m * fp.h1_m**2,
-             fp.moment_area_m2, fp.k_hertz, dt)
+    targs = (
+        cn.b_diag,
+        cn.b_off,
+        cn.k_diag,
+        cn.k_off,
+        cn.s_sub,
+        cn.s_cprime,
+        cn.s_inv,
+        cn.s_low,
+        dt,
+        cn.c2,
+        cn.source_gain,
+        work,
+    )
+    fargs = (
+        np.linalg.inv(fp.mass),
+        fp.stiffness,
+        fp.g_m,
+        fp.h0_m,
+        model.c_iner * fp.width_m * fp.h1_m,
+        model.c_g,
+        model.p_sub,
+        0.5 * model.rho * fp.width_m * fp.length_m * fp.h1_m**2,
+        fp.moment_area_m2,
+        fp.k_hertz,
+        dt,
+    )
     x = model.initial_state()
     y = np.zeros(2 * model.modal.n_modes)
     _tract_loop(2, psi, pi, *targs)
     _modal_loop(2, y, model.modal.table)
     _fold_loop(2, x, *fargs)
-    for name, fn in ((f"tract, modal Crank–Nicolson ({model.modal.n_modes} modes; used by the loop)",
-                      lambda: _modal_loop(n, y, model.modal.table)),
-                     ("tract, tridiagonal Crank–Nicolson (N + 1 nodes; replaced)",
-                      lambda: _tract_loop(n, psi, pi, *targs)),
-                     ("folds (RK4 with the flow in each stage)", lambda: _fold_loop(n, x, *fargs))):
+    for name, fn in (
+        (
+            f"tract, modal Crank–Nicolson ({model.modal.n_modes} modes; used by the loop)",
+            lambda: _modal_loop(n, y, model.modal.table),
+        ),
+        ("tract, tridiagonal Crank–Nicolson (N + 1 nodes; replaced)", lambda: _tract_loop(n, psi, pi, *targs)),
+        ("folds (RK4 with the flow in each stage)", lambda: _fold_loop(n, x, *fargs)),
+    ):
         c = []
         for _ in range(args.repeats):
             c0 = time.process_time()
             fn()
             c.append(time.process_time() - c0)
         print(f"  {name}: {statistics.median(c) / n * 1e6:.3f} µs/step CPU")
-    print(f"CPU-time real-time factor {args.duration / cpu:.1f} (simulated s per CPU s: what one undisturbed core "
-          f"would give); fastest run {args.duration / min(walls):.1f}")
+    print(
+        f"CPU-time real-time factor {args.duration / cpu:.1f} (simulated s per CPU s: what one undisturbed core "
+        f"would give); fastest run {args.duration / min(walls):.1f}"
+    )
     _print_vtl(sim, args)
     print(f"real_time_factor={args.duration / med:.1f}")
 
     inter = VowelModel(variant_config(sim, "interactive"), "oe")
     walls, cpus = _timed_runs(inter, p_steps, args.repeats)
     med_i, cpu_i = statistics.median(walls), statistics.median(cpus)
-    print(f"interactive source, same glide: median wall {med_i:.3f} s (fastest {min(walls):.3f}, slowest "
-          f"{max(walls):.3f}), CPU {cpu_i:.3f} s ({med_i / n * 1e6:.3f} µs/step wall); CPU-time factor "
-          f"{args.duration / cpu_i:.1f}")
+    print(
+        f"interactive source, same glide: median wall {med_i:.3f} s (fastest {min(walls):.3f}, slowest "
+        f"{max(walls):.3f}), CPU {cpu_i:.3f} s ({med_i / n * 1e6:.3f} µs/step wall); CPU-time factor "
+        f"{args.duration / cpu_i:.1f}"
+    )
     print(f"interactive_real_time_factor={args.duration / med_i:.1f}")
 
     # the two-mass source over the same f̃0 range, Q from its own calibration's rule of thumb
@@ -113,9 +144,11 @@ def main() -> None:
     two = VowelModel(variant_config(sim, "twomass"), "oe")
     walls, cpus = _timed_runs(two, f / 131.0, args.repeats)
     med_t, cpu_t = statistics.median(walls), statistics.median(cpus)
-    print(f"twomass source, same f̃0 range: median wall {med_t:.3f} s (fastest {min(walls):.3f}, slowest "
-          f"{max(walls):.3f}), CPU {cpu_t:.3f} s ({med_t / n * 1e6:.3f} µs/step wall); CPU-time factor "
-          f"{args.duration / cpu_t:.1f}")
+    print(
+        f"twomass source, same f̃0 range: median wall {med_t:.3f} s (fastest {min(walls):.3f}, slowest "
+        f"{max(walls):.3f}), CPU {cpu_t:.3f} s ({med_t / n * 1e6:.3f} µs/step wall); CPU-time factor "
+        f"{args.duration / cpu_t:.1f}"
+    )
     print(f"twomass_real_time_factor={args.duration / med_t:.1f}")
 
 
@@ -140,9 +173,11 @@ def _print_vtl(sim: dict, args) -> None:
     except ImportError as exc:
         print(f"VocalTractLab: not run ({exc})")
         return
-    print(f"VocalTractLab 2.4 (JD3, triangular glottis, shape 2, commanded F0 150 -> 450 Hz over {args.duration:g} s): "
-          f"median wall {rtf['sound_s'] / rtf['wall']:.3f} s, CPU {rtf['sound_s'] / rtf['cpu']:.3f} s over "
-          f"{args.repeats} runs ({1 / rtf['cpu']:.2f} CPU s per s of sound); vtl_real_time_factor={rtf['wall']:.2f}")
+    print(
+        f"VocalTractLab 2.4 (JD3, triangular glottis, shape 2, commanded F0 150 -> 450 Hz over {args.duration:g} s): "
+        f"median wall {rtf['sound_s'] / rtf['wall']:.3f} s, CPU {rtf['sound_s'] / rtf['cpu']:.3f} s over "
+        f"{args.repeats} runs ({1 / rtf['cpu']:.2f} CPU s per s of sound); vtl_real_time_factor={rtf['wall']:.2f}"
+    )
 
 
 @njit
@@ -160,8 +195,9 @@ def _modal_loop(n, y, table):
 @njit
 def _fold_loop(n, x, mi, kk, g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz, dt):
     for _ in range(n):
-        rk4_step(x, 4.0, 4.0, 4.0, 0.01, 1.0, 10.0, dt, mi, kk, g, h0, inertance, c_g, p_sub, aero_coef,
-                 moment_area, k_hertz)
+        rk4_step(
+            x, 4.0, 4.0, 4.0, 0.01, 1.0, 10.0, dt, mi, kk, g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz
+        )
 
 
 if __name__ == "__main__":

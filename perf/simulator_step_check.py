@@ -17,9 +17,9 @@ import argparse
 import numpy as np
 
 from modallock.config import load_config
+from modallock.simulator.diagnostics import track_difference
 from modallock.simulator.glides import calibrate, every_glide, run_glide, trajectory
 from modallock.simulator.model import VowelModel, variant_config
-from modallock.simulator.diagnostics import track_difference
 
 
 def main() -> None:
@@ -44,8 +44,10 @@ def main() -> None:
         t = tracks[0]["time_s"].to_numpy(float)
         a, b = (tr["f0_hz"].to_numpy(float) for tr in tracks)
         diff, mismatch = track_difference(a, b, n_window)
-        print(f"{name}: step_f0_diff_hz={diff:.2f} step_voicing_mismatch={mismatch:.4f} "
-              f"voiced_dt={int(np.isfinite(a).sum())} voiced_half={int(np.isfinite(b).sum())} frames={a.size}")
+        print(
+            f"{name}: step_f0_diff_hz={diff:.2f} step_voicing_mismatch={mismatch:.4f} "
+            f"voiced_dt={int(np.isfinite(a).sum())} voiced_half={int(np.isfinite(b).sum())} frames={a.size}"
+        )
         worst, where = -1.0, None
         for start in range(0, a.size, n_window):
             w = slice(start, start + n_window)
@@ -56,14 +58,16 @@ def main() -> None:
                     worst, where = med, (w, both)
         if where is not None:
             w, both = where
-            print(f"  worst window {t[w][0]:.3f}-{t[w][-1]:.3f} s: median |diff| {worst:.2f} Hz over {int(both.sum())} "
-                  f"frames; f0 at dt {np.median(a[w][both]):.1f} Hz, at dt/2 {np.median(b[w][both]):.1f} Hz; "
-                  f"f̃0 {np.median(tracks[0]['f_tilde_hz'].to_numpy(float)[w]):.1f} Hz")
+            print(
+                f"  worst window {t[w][0]:.3f}-{t[w][-1]:.3f} s: median |diff| {worst:.2f} Hz over {int(both.sum())} "
+                f"frames; f0 at dt {np.median(a[w][both]):.1f} Hz, at dt/2 {np.median(b[w][both]):.1f} Hz; "
+                f"f̃0 {np.median(tracks[0]['f_tilde_hz'].to_numpy(float)[w]):.1f} Hz"
+            )
         one = np.isfinite(a) != np.isfinite(b)
         if one.any():
             only_dt = np.flatnonzero(one & np.isfinite(a))
             only_half = np.flatnonzero(one & np.isfinite(b))
-            fmt = lambda idx: ", ".join(f"{t[i]:.3f}" for i in idx)  # noqa: E731
+            fmt = lambda idx, t=t: ", ".join(f"{t[i]:.3f}" for i in idx)  # noqa: E731
             print(f"  voiced at dt only ({only_dt.size}): {fmt(only_dt)}")
             print(f"  voiced at dt/2 only ({only_half.size}): {fmt(only_half)}")
 

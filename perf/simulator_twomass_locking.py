@@ -25,8 +25,14 @@ from modallock.simulator.model import VowelModel, deep_merge, variant_config
 
 #: VocalTractLab 2.4, JD3 shape "2" (docs/simulator-peer.md): f0 held at 322-329 Hz up to a command
 #: of about 437 Hz, jump +117 Hz, 32 Hz of hysteresis at both speeds; shape "a": no jump.
-VTL = {"f1_hz": 318.0, "plateau_f0_min_hz": 322.0, "plateau_f0_max_hz": 329.0, "jump_command_hz": 437.0,
-       "jump_hz": 117.0, "hysteresis_hz": 32.0}
+VTL = {
+    "f1_hz": 318.0,
+    "plateau_f0_min_hz": 322.0,
+    "plateau_f0_max_hz": 329.0,
+    "jump_command_hz": 437.0,
+    "jump_hz": 117.0,
+    "hysteresis_hz": 32.0,
+}
 FIGURES = ("jump_command_hz", "jump_hz", "hysteresis_hz")
 
 
@@ -56,12 +62,21 @@ def main() -> None:
             half = figures_for(sim, cal, vowel, duration, dt=sim["dt_s"] / 2)
             pert = figures_for(sim, cal, vowel, duration, scale=1.0 + float(sim["physics"]["perturbation"]))
             moved = max(abs(row[k] - other[k]) for other in (half, pert) for k in FIGURES)
-            rows.append({"source": "twomass", "vowel": vowel, "duration_s": duration, **row,
-                         "robustness_moved_hz": moved, "irregular": not moved <= limit})
+            rows.append(
+                {
+                    "source": "twomass",
+                    "vowel": vowel,
+                    "duration_s": duration,
+                    **row,
+                    "robustness_moved_hz": moved,
+                    "irregular": not moved <= limit,
+                }
+            )
             print(pd.DataFrame([rows[-1]]).round(3).to_string(index=False), flush=True)
     rows.append({"source": "vtl", "vowel": "shape 2", "duration_s": 2.5, **VTL})
-    table = pd.DataFrame(rows, columns=["source", "vowel", "duration_s", *LOCKING_COLUMNS, "robustness_moved_hz",
-                                        "irregular"])
+    table = pd.DataFrame(
+        rows, columns=["source", "vowel", "duration_s", *LOCKING_COLUMNS, "robustness_moved_hz", "irregular"]
+    )
     print(table.round(3).to_string(index=False))
     for r in rows[:-1]:
         key = f"{r['vowel']}_{r['duration_s']:g}s"

@@ -17,13 +17,11 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-
 from modallock.config import load_config
+from modallock.simulator.diagnostics import track_difference
 from modallock.simulator.glides import calibrate, every_glide, run_glide, trajectory
 from modallock.simulator.jumps import analyse_glide, jump_difference
 from modallock.simulator.model import VowelModel, deep_merge, variant_config
-from modallock.simulator.diagnostics import track_difference
 
 
 def main() -> None:
@@ -45,27 +43,36 @@ def main() -> None:
             spec = specs[name]
             runs = {}
             for dt in sorted(set(dts) | {d / 2 for d in dts}, reverse=True):
-                for scale in ((1.0, 1.0 + float(sim["physics"]["perturbation"])) if dt in dts else (1.0,)):
+                for scale in (1.0, 1.0 + float(sim["physics"]["perturbation"])) if dt in dts else (1.0,):
                     model = VowelModel(sim, spec.vowel, dt=dt)
                     model.initial_scale = scale
                     t0 = time.process_time()
                     res, f_tilde = run_glide(sim, spec, cal, model)
                     cpu = time.process_time() - t0
                     traj = trajectory(sim, spec, res, f_tilde)
-                    runs[dt, scale > 1.0] = (traj["f0_hz"].to_numpy(float),
-                                             analyse_glide(traj, model.f1_hz, sim["jumps"]), cpu)
+                    runs[dt, scale > 1.0] = (
+                        traj["f0_hz"].to_numpy(float),
+                        analyse_glide(traj, model.f1_hz, sim["jumps"]),
+                        cpu,
+                    )
             for dt in dts:
                 f0, row, cpu = runs[dt, False]
-                where = (f"{row['jump_f_tilde_hz']:.1f} Hz: {row['jump_from_hz']:.0f} -> {row['jump_to_hz']:.0f}"
-                         if row["n_jumps"] else "no jump")
+                where = (
+                    f"{row['jump_f_tilde_hz']:.1f} Hz: {row['jump_from_hz']:.0f} -> {row['jump_to_hz']:.0f}"
+                    if row["n_jumps"]
+                    else "no jump"
+                )
                 figures = {}
                 for label, other in (("step", runs[dt / 2, False]), ("perturbation", runs[dt, True])):
                     figures[f"{label}_jump_diff_hz"] = jump_difference(row, other[1])
                     figures[f"{label}_f0_diff_hz"] = track_difference(f0, other[0], n_window)[0]
-                print(f"{rule:15s} {name:13s} dt {dt * 1e6:4.1f} us  jump {where:28s} dt/2 moves the jump "
-                      f"{figures['step_jump_diff_hz']:6.2f} Hz, f0 {figures['step_f0_diff_hz']:6.2f} Hz; 1e-9: "
-                      f"{figures['perturbation_jump_diff_hz']:6.2f}, {figures['perturbation_f0_diff_hz']:6.2f} Hz  "
-                      f"CPU {cpu:.2f} s", flush=True)
+                print(
+                    f"{rule:15s} {name:13s} dt {dt * 1e6:4.1f} us  jump {where:28s} dt/2 moves the jump "
+                    f"{figures['step_jump_diff_hz']:6.2f} Hz, f0 {figures['step_f0_diff_hz']:6.2f} Hz; 1e-9: "
+                    f"{figures['perturbation_jump_diff_hz']:6.2f}, {figures['perturbation_f0_diff_hz']:6.2f} Hz  "
+                    f"CPU {cpu:.2f} s",
+                    flush=True,
+                )
                 key = f"{rule}_{name}_dt{dt * 1e6:g}us"
                 for k, v in figures.items():
                     print(f"{key}_{k}={v:.3f}")

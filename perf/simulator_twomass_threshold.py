@@ -39,16 +39,21 @@ def main() -> None:
     grid = np.geomspace(args.low, args.high, args.points)
     min_amp = float(config["insilico"]["heard"]["min_amplitude_mm"])
     f1_i = VowelModel(sim, "i").f1_hz
-    print(f"grid {args.low:g}-{args.high:g} Pa, {args.points} points ({100 * (grid[1] / grid[0] - 1):.1f} % apart); "
-          f"F1 of [i] {f1_i:.0f} Hz; amplitude >= {min_amp} mm after {args.settle} s of {args.run} s")
+    print(
+        f"grid {args.low:g}-{args.high:g} Pa, {args.points} points ({100 * (grid[1] / grid[0] - 1):.1f} % apart); "
+        f"F1 of [i] {f1_i:.0f} Hz; amplitude >= {min_amp} mm after {args.settle} s of {args.run} s"
+    )
     print("f_tilde_hz     Q  pc0_threshold_pa  f0_hz  titze_pa  ratio  i_threshold_pa  i_f0_hz  i_ratio")
     for f_tilde in F_TILDE_HZ:
         q = float(sched.p_of(f_tilde))
         lo, f0 = threshold_pa(sim, "oe", q, grid, min_amp, args.run, args.settle, feedback=False)
         lo_i, f0_i = threshold_pa(sim, "i", q, grid, min_amp, args.run, args.settle, feedback=True)
         titze = float(titze_threshold_pa(f_tilde))
-        print(f"{f_tilde:10.0f} {q:5.2f} {lo:17.0f} {f0:6.0f} {titze:9.0f} {lo / titze:6.2f} {lo_i:15.0f} "
-              f"{f0_i:8.0f} {lo_i / titze:8.2f}", flush=True)
+        print(
+            f"{f_tilde:10.0f} {q:5.2f} {lo:17.0f} {f0:6.0f} {titze:9.0f} {lo / titze:6.2f} {lo_i:15.0f} "
+            f"{f0_i:8.0f} {lo_i / titze:8.2f}",
+            flush=True,
+        )
         print(f"threshold_pc0_{f_tilde:.0f}hz_pa={lo:.0f}")
         print(f"threshold_over_titze_{f_tilde:.0f}hz={lo / titze:.2f}")
         print(f"threshold_i_{f_tilde:.0f}hz_pa={lo_i:.0f}")

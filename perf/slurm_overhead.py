@@ -80,8 +80,9 @@ def slurm_cpu_seconds(copy: Path) -> float:
     if not match or shutil.which("sacct") is None:
         return float("nan")
     # without -X: an allocation's line then sums its steps (with -X its TotalCPU is 0)
-    proc = subprocess.run(["sacct", "-n", "-P", "--name", match.group(1), "--format=JobID,TotalCPU"],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        ["sacct", "-n", "-P", "--name", match.group(1), "--format=JobID,TotalCPU"], capture_output=True, text=True
+    )
     if proc.returncode != 0:
         return float("nan")
     total = 0.0
@@ -114,8 +115,11 @@ def main() -> int:
     parser.add_argument("--repeats", type=int, default=2)
     parser.add_argument("--timeout", type=int, default=1500, help="seconds per snakemake run")
     parser.add_argument("--keep", action="store_true", help="keep the copies (path printed)")
-    parser.add_argument("--slurm-extra", default="", help="more snakemake arguments for the Slurm run, e.g. "
-                        "'--slurm-init-seconds-before-status-checks 5'")
+    parser.add_argument(
+        "--slurm-extra",
+        default="",
+        help="more snakemake arguments for the Slurm run, e.g. '--slurm-init-seconds-before-status-checks 5'",
+    )
     args = parser.parse_args()
 
     problem = slurm_ready()

@@ -28,14 +28,18 @@ from modallock.config import load_config
 from modallock.design import CONDITIONS
 from modallock.dr import duration_ratio, is_full
 from modallock.sheets import read_subjects
-from modallock.synthetic import subject_pitch, synthesize_subject, write_subject
 from modallock.stimuli.trials import make_trial_list, subject_seed
+from modallock.synthetic import subject_pitch, synthesize_subject, write_subject
 
 PAPER_TABLE_1 = {  # paper, Table 1: mean, SD, N
-    ("a", "fall", "fast"): (0.341, 0.099, 106), ("i", "fall", "fast"): (0.324, 0.108, 105),
-    ("a", "rise", "fast"): (0.331, 0.084, 108), ("i", "rise", "fast"): (0.312, 0.073, 108),
-    ("a", "fall", "slow"): (0.337, 0.106, 107), ("i", "fall", "slow"): (0.326, 0.104, 106),
-    ("a", "rise", "slow"): (0.340, 0.102, 108), ("i", "rise", "slow"): (0.320, 0.105, 108),
+    ("a", "fall", "fast"): (0.341, 0.099, 106),
+    ("i", "fall", "fast"): (0.324, 0.108, 105),
+    ("a", "rise", "fast"): (0.331, 0.084, 108),
+    ("i", "rise", "fast"): (0.312, 0.073, 108),
+    ("a", "fall", "slow"): (0.337, 0.106, 107),
+    ("i", "fall", "slow"): (0.326, 0.104, 106),
+    ("a", "rise", "slow"): (0.340, 0.102, 108),
+    ("i", "rise", "slow"): (0.320, 0.105, 108),
 }
 
 
@@ -48,9 +52,15 @@ def cohort_truth(config: dict) -> pd.DataFrame:
         trials = make_trial_list(int(rec["n_blocks"]), seed, **{k: config["trials"][k] for k in config["trials"]})
         _, pitches = subject_pitch(trials, rec["synthetic"], seed, config)
         for p in pitches:
-            rows.append({"subject": sid, "profile": rec["synthetic"], **{k: p.info[k] for k in
-                         ("trial", "vowel", "direction", "speed", "kind", "locked")},
-                         "full": bool(is_full(p.f0_hz)), "dr": duration_ratio(p.time_s, p.f0_hz).dr})
+            rows.append(
+                {
+                    "subject": sid,
+                    "profile": rec["synthetic"],
+                    **{k: p.info[k] for k in ("trial", "vowel", "direction", "speed", "kind", "locked")},
+                    "full": bool(is_full(p.f0_hz)),
+                    "dr": duration_ratio(p.time_s, p.f0_hz).dr,
+                }
+            )
     return pd.DataFrame(rows)
 
 
@@ -73,8 +83,11 @@ def praat_accuracy(config: dict, folder: Path) -> dict:
         errors.append(np.abs(f0[window][both] / true[both] - 1))
         voiced.append(both.sum() / max(true_voiced.sum(), 1))
     e = np.concatenate(errors)
-    return {"median_error": float(np.median(e)), "within_1pct": float(np.mean(e < 0.01)),
-            "voiced_share": float(np.median(voiced))}
+    return {
+        "median_error": float(np.median(e)),
+        "within_1pct": float(np.mean(e < 0.01)),
+        "voiced_share": float(np.median(voiced)),
+    }
 
 
 def main() -> None:
@@ -94,15 +107,19 @@ def main() -> None:
         subject_pitch(trials, "pass", 101, config)
         pitch_s.append(time.perf_counter() - t0)
     length = len(session.audio) / session.sample_rate_hz
-    print(f"5-block subject ({len(trials)} trials, {length / 60:.1f} min of audio at {session.sample_rate_hz} Hz): "
-          f"synthesis median {np.median(audio_s):.2f} s (of {args.repeats}), pitch only {np.median(pitch_s):.2f} s")
+    print(
+        f"5-block subject ({len(trials)} trials, {length / 60:.1f} min of audio at {session.sample_rate_hz} Hz): "
+        f"synthesis median {np.median(audio_s):.2f} s (of {args.repeats}), pitch only {np.median(pitch_s):.2f} s"
+    )
 
     g = cohort_truth(config)
     passing = g[g.profile == "pass"]
     full = passing[passing.full]
-    print(f"\nPassing virtual subjects: {passing.subject.nunique()}, glides {len(passing)}, not full "
-          f"{(~passing.full).sum()} (paper: 864 glides, 8 not full); [i] glides with a modal-locking episode "
-          f"{passing[passing.vowel == 'i'].locked.mean():.0%}")
+    print(
+        f"\nPassing virtual subjects: {passing.subject.nunique()}, glides {len(passing)}, not full "
+        f"{(~passing.full).sum()} (paper: 864 glides, 8 not full); [i] glides with a modal-locking episode "
+        f"{passing[passing.vowel == 'i'].locked.mean():.0%}"
+    )
     print("DR of the true f0 on full glides (paper's Table 1 beside it):")
     print(f"{'condition':<22}{'mean':>7}{'SD':>7}{'N':>5}   {'paper mean':>10}{'SD':>7}{'N':>5}")
     for c in CONDITIONS:
@@ -119,16 +136,20 @@ def main() -> None:
         warnings.simplefilter("ignore")
         fit = smf.mixedlm("dr ~ C(vowel, Treatment('a')) + direction + speed", full, groups=full["subject"]).fit()
     effects = ", ".join(f"{k} {v:+.4f}" for k, v in fit.params.iloc[1:4].items())
-    print(f"mixed model (subjects random): {effects} (paper: vowel [i] -0.017, direction rise -0.007, speed slow +0.004)")
+    print(
+        f"mixed model (subjects random): {effects} (paper: vowel [i] -0.017, direction rise -0.007, speed slow +0.004)"
+    )
     for profile, grp in g[g.profile != "pass"].groupby("profile"):
         print(f"profile {profile}: {len(grp)} glides, kinds {grp.kind.value_counts().to_dict()}, full {grp.full.sum()}")
 
     if not args.no_praat:
         with tempfile.TemporaryDirectory() as tmp:
             acc = praat_accuracy(config, Path(tmp) / "syn")
-        print(f"\nPraat cc 200-400 Hz vs truth (one 5-block subject): median |error| {acc['median_error']:.4%}, "
-              f"frames within 1 %: {acc['within_1pct']:.2%}, voiced share of true voicing (median over glides) "
-              f"{acc['voiced_share']:.1%}")
+        print(
+            f"\nPraat cc 200-400 Hz vs truth (one 5-block subject): median |error| {acc['median_error']:.4%}, "
+            f"frames within 1 %: {acc['within_1pct']:.2%}, voiced share of true voicing (median over glides) "
+            f"{acc['voiced_share']:.1%}"
+        )
 
 
 if __name__ == "__main__":

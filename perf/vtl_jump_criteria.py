@@ -30,8 +30,10 @@ def main() -> None:
     for window, least in (*CRITERIA, (vtl["jump_window_s"], vtl["jump_min_hz"])):
         jcfg = {**vtl, "jump_window_s": window, "jump_min_hz": least}
         table = jumps_table([row for traj in trajs for row in jump_rows(traj, jcfg)])
-        cells = [f"{g}: {n}" + (f" ({a:.0f} -> {b:.0f} Hz)" if n else "")
-                 for g, n, a, b in zip(table["glide"], table["n_jumps"], table["jump_from_hz"], table["jump_to_hz"])]
+        cells = [
+            f"{g}: {n}" + (f" ({a:.0f} -> {b:.0f} Hz)" if n else "")
+            for g, n, a, b in zip(table["glide"], table["n_jumps"], table["jump_from_hz"], table["jump_to_hz"])
+        ]
         print(f"{least:g} Hz within {window:g} s: " + "; ".join(cells))
 
 

@@ -33,28 +33,35 @@ def main() -> None:
         if len(held):
             print(f"  rise, f0 at commanded 410-435 Hz: {held.min():.1f}-{held.max():.1f} Hz")
         top = rise.iloc[-5:]
-        print(f"  top of the command ({top['f_tilde_hz'].iloc[-1]:.1f} Hz = {top['f_tilde_hz'].iloc[-1] / s['f1_hz']:.3f} "
-              f"F1): f0 {top['f0_hz'].median():.1f} Hz = {top['f0_hz'].median() / s['f1_hz']:.3f} F1 (last 25 ms)")
+        print(
+            f"  top of the command ({top['f_tilde_hz'].iloc[-1]:.1f} Hz = {top['f_tilde_hz'].iloc[-1] / s['f1_hz']:.3f} "
+            f"F1): f0 {top['f0_hz'].median():.1f} Hz = {top['f0_hz'].median() / s['f1_hz']:.3f} F1 (last 25 ms)"
+        )
         for direction, g in t.groupby("direction", sort=False):
             band = g[(g["f0_hz"] > 333) & (g["f0_hz"] < 370)]
-            where = (f" (commanded {band['f_tilde_hz'].min():.1f}-{band['f_tilde_hz'].max():.1f} Hz)"
-                     if len(band) else "")
+            where = (
+                f" (commanded {band['f_tilde_hz'].min():.1f}-{band['f_tilde_hz'].max():.1f} Hz)" if len(band) else ""
+            )
             f, c = g["f0_hz"].to_numpy(), g["f_tilde_hz"].to_numpy()
             step = 10  # 50 ms of 5 ms frames
             d = np.abs(f[step:] - f[:-step])
             k = int(np.nanargmax(d))
             j = jumps.loc[f"{run}_{direction}"]
             jump = f"{j['jump_from_hz']:.1f} -> {j['jump_to_hz']:.1f} Hz" if j["n_jumps"] else "none"
-            print(f"  {direction}: {len(band)} frames in 333-370 Hz{where}; largest change in 50 ms "
-                  f"{f[k]:.1f} -> {f[k + step]:.1f} Hz at commanded {c[k]:.1f} Hz; jumps: {jump}; "
-                  f"largest |f0/command - 1| {np.nanmax(np.abs(f / c - 1)):.3f}")
-        print(f"  end of the lower branch at commanded {s['rise_switch_f_tilde_hz']:.1f} Hz, of the upper "
-              f"{s['fall_switch_f_tilde_hz']:.1f} Hz: hysteresis {s['hysteresis_hz']:.1f} Hz; plateau "
-              f"{s['plateau_f0_min_hz']:.1f}-{s['plateau_f0_max_hz']:.1f} Hz (median/F1 "
-              f"{s['plateau_f0_over_f1']:.3f}) for commanded {s['plateau_f_tilde_low_hz']:.1f}-"
-              f"{s['plateau_f_tilde_high_hz']:.1f} Hz; phi_u {s['phi_u_hz']:.1f} Hz, phi_d {s['phi_d_hz']:.1f} Hz; "
-              f"rise gap {s['rise_gap_low_hz']:.1f}-{s['rise_gap_high_hz']:.1f} Hz; subharmonic "
-              f"{s['subharmonic_s']:.3f} s")
+            print(
+                f"  {direction}: {len(band)} frames in 333-370 Hz{where}; largest change in 50 ms "
+                f"{f[k]:.1f} -> {f[k + step]:.1f} Hz at commanded {c[k]:.1f} Hz; jumps: {jump}; "
+                f"largest |f0/command - 1| {np.nanmax(np.abs(f / c - 1)):.3f}"
+            )
+        print(
+            f"  end of the lower branch at commanded {s['rise_switch_f_tilde_hz']:.1f} Hz, of the upper "
+            f"{s['fall_switch_f_tilde_hz']:.1f} Hz: hysteresis {s['hysteresis_hz']:.1f} Hz; plateau "
+            f"{s['plateau_f0_min_hz']:.1f}-{s['plateau_f0_max_hz']:.1f} Hz (median/F1 "
+            f"{s['plateau_f0_over_f1']:.3f}) for commanded {s['plateau_f_tilde_low_hz']:.1f}-"
+            f"{s['plateau_f_tilde_high_hz']:.1f} Hz; phi_u {s['phi_u_hz']:.1f} Hz, phi_d {s['phi_d_hz']:.1f} Hz; "
+            f"rise gap {s['rise_gap_low_hz']:.1f}-{s['rise_gap_high_hz']:.1f} Hz; subharmonic "
+            f"{s['subharmonic_s']:.3f} s"
+        )
 
 
 if __name__ == "__main__":

@@ -15,7 +15,6 @@ PROJECT = Path(__file__).resolve().parents[1]
 
 from modallock.reproduce import copy_workflow  # noqa: E402
 
-
 #: The test being set up or run: a real Snakemake run is allowed only in a test marked
 #: ``workflow``, so that ``-m "not workflow"`` leaves out every one of them.
 _CURRENT: dict = {}
@@ -75,7 +74,8 @@ class WorkflowCopy:
     def write_subjects(self, rows: list[dict]) -> None:
         """Replace config/subjects.tsv by ``rows`` (dicts with the sheet's columns)."""
         cols = ["subject_id", "n_blocks", "seed", "synthetic", "notes"] + (
-            ["channel"] if any("channel" in r for r in rows) else [])
+            ["channel"] if any("channel" in r for r in rows) else []
+        )
         lines = ["\t".join(cols)] + ["\t".join(str(r.get(c, "")) for c in cols) for r in rows]
         (self.root / "config" / "subjects.tsv").write_text("\n".join(lines) + "\n")
 

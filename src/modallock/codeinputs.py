@@ -23,7 +23,7 @@ import ast
 import json
 import os
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 PACKAGE = "modallock"
@@ -124,7 +124,7 @@ def _module_level_import(node: ast.AST, module: str | None, is_package: bool, re
             reading.bindings.setdefault(alias.asname or alias.name, []).extend(needs)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _read(path: Path, module: str | None) -> _ModuleReading:
     """Read one file's imports: those that run on import, and those inside each definition."""
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
@@ -165,7 +165,7 @@ def _read(path: Path, module: str | None) -> _ModuleReading:
     return reading
 
 
-@lru_cache(maxsize=None)
+@cache
 def import_closure(script: str, src_dir: str, reachable_only: bool = True) -> tuple[str, ...]:
     """Sorted source files of the package modules ``script`` imports, transitively.
 
@@ -228,8 +228,9 @@ def import_closure(script: str, src_dir: str, reachable_only: bool = True) -> tu
                 files[parent] = file
                 reading = _read(file, parent)
                 pending.extend(reading.top)
-                follow(parent, reading.top_names if reachable_only else
-                       set(reading.definitions) | set(reading.bindings))
+                follow(
+                    parent, reading.top_names if reachable_only else set(reading.definitions) | set(reading.bindings)
+                )
         if module not in files:
             continue
         reading = _read(files[module], module)

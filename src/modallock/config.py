@@ -91,32 +91,42 @@ def _check_analysis_windows(config: dict[str, Any], need) -> None:
     session = config.get("session")
     if session is not None and "cue" in stimuli:
         cue = stimuli["cue"]
-        gap = float(session["inter_trial_pause_s"]) + float(cue["vowel_s"]) + int(cue["n_beeps"]) * (
-            float(cue["beep_s"]) + float(cue["beep_silence_s"]))
+        gap = (
+            float(session["inter_trial_pause_s"])
+            + float(cue["vowel_s"])
+            + int(cue["n_beeps"]) * (float(cue["beep_s"]) + float(cue["beep_silence_s"]))
+        )
         margins = float(window["margin_before_s"]) + float(window["margin_after_s"])
-        need(margins < gap,
-             f"analysis.window.margin_before_s + margin_after_s ({margins:g} s) must be shorter than the {gap:g} s "
-             f"between one glide's end and the next one's onset (session.inter_trial_pause_s + the cue): a longer "
-             f"window takes in the neighbouring glide and every subject fails the schedule check")
+        need(
+            margins < gap,
+            f"analysis.window.margin_before_s + margin_after_s ({margins:g} s) must be shorter than the {gap:g} s "
+            f"between one glide's end and the next one's onset (session.inter_trial_pause_s + the cue): a longer "
+            f"window takes in the neighbouring glide and every subject fails the schedule check",
+        )
     glide = stimuli["glide"]
     gamma = float(analysis["dr"]["gamma"])
     pitch = analysis["pitch"]
     step = pitch["time_step_s"]
     # Praat's automatic time step for "To Pitch (cc)": 0.25 / pitch floor
     step = 0.25 / float(pitch["pitch_floor_hz"]) if step is None else float(step)
-    octaves_per_frame = math.log2(float(glide["f_high_hz"]) / float(glide["f_low_hz"])) / float(
-        glide["duration_s"]["fast"]) * step
+    octaves_per_frame = (
+        math.log2(float(glide["f_high_hz"]) / float(glide["f_low_hz"])) / float(glide["duration_s"]["fast"]) * step
+    )
     span = 3 * math.log2(gamma)  # f_A..f_B in octaves
     n_bands = int(analysis["dr"]["n_bands"])
-    need(span / n_bands >= octaves_per_frame,
-         f"analysis.dr.n_bands ({n_bands}): bands of {1200 * span / n_bands:.2f} cents are narrower than the "
-         f"{1200 * octaves_per_frame:.2f} cents the fast glide moves in one pitch frame; no glide could be full: "
-         f"at most {int(span / octaves_per_frame)} bands (the paper: 10)")
+    need(
+        span / n_bands >= octaves_per_frame,
+        f"analysis.dr.n_bands ({n_bands}): bands of {1200 * span / n_bands:.2f} cents are narrower than the "
+        f"{1200 * octaves_per_frame:.2f} cents the fast glide moves in one pitch frame; no glide could be full: "
+        f"at most {int(span / octaves_per_frame)} bands (the paper: 10)",
+    )
     min_cents = float(analysis["dr"]["min_gamma_cents"])
-    need(1200 * math.log2(gamma) >= min_cents,
-         f"analysis.dr.gamma ({gamma:g}) puts f_A only {1200 * math.log2(gamma):.1f} cents above f_low, inside the "
-         f"pitch scatter of the glide's constant start (analysis.dr.min_gamma_cents = {min_cents:g}); every "
-         f"glide's DR would measure that scatter (the paper: gamma = 2^(1/5), 240 cents)")
+    need(
+        1200 * math.log2(gamma) >= min_cents,
+        f"analysis.dr.gamma ({gamma:g}) puts f_A only {1200 * math.log2(gamma):.1f} cents above f_low, inside the "
+        f"pitch scatter of the glide's constant start (analysis.dr.min_gamma_cents = {min_cents:g}); every "
+        f"glide's DR would measure that scatter (the paper: gamma = 2^(1/5), 240 cents)",
+    )
 
 
 def check_relations(config: dict[str, Any]) -> None:
@@ -137,32 +147,44 @@ def check_relations(config: dict[str, Any]) -> None:
     glide = config["stimuli"]["glide"]
     f_low, f_high = float(glide["f_low_hz"]), float(glide["f_high_hz"])
     need(f_low < f_high, f"stimuli.glide.f_low_hz ({f_low:g}) must be below stimuli.glide.f_high_hz ({f_high:g})")
-    need(float(glide["duration_s"]["fast"]) < float(glide["duration_s"]["slow"]),
-         "stimuli.glide.duration_s.fast must be shorter than stimuli.glide.duration_s.slow")
+    need(
+        float(glide["duration_s"]["fast"]) < float(glide["duration_s"]["slow"]),
+        "stimuli.glide.duration_s.fast must be shorter than stimuli.glide.duration_s.slow",
+    )
     rec = config["recordings"]
     if rec.get("sync_channel") is not None:
-        need(rec["sync_channel"] != rec["channel"],
-             f"recordings.sync_channel ({rec['sync_channel']}) is the analysed recordings.channel; name the loopback "
-             f"channel of the playback, or null")
+        need(
+            rec["sync_channel"] != rec["channel"],
+            f"recordings.sync_channel ({rec['sync_channel']}) is the analysed recordings.channel; name the loopback "
+            f"channel of the playback, or null",
+        )
     analysis = config.get("analysis")
     if analysis:
         pitch = analysis["pitch"]
         floor, ceiling = float(pitch["pitch_floor_hz"]), float(pitch["pitch_ceiling_hz"])
-        need(floor < ceiling, f"analysis.pitch.pitch_floor_hz ({floor:g}) must be below "
-                              f"analysis.pitch.pitch_ceiling_hz ({ceiling:g})")
+        need(
+            floor < ceiling,
+            f"analysis.pitch.pitch_floor_hz ({floor:g}) must be below analysis.pitch.pitch_ceiling_hz ({ceiling:g})",
+        )
         wide = {**pitch, **analysis["qualification"]["pitch"]}
-        need(float(wide["pitch_floor_hz"]) < float(wide["pitch_ceiling_hz"]),
-             f"analysis.qualification.pitch: pitch_floor_hz ({float(wide['pitch_floor_hz']):g}) must be below "
-             f"pitch_ceiling_hz ({float(wide['pitch_ceiling_hz']):g})")
+        need(
+            float(wide["pitch_floor_hz"]) < float(wide["pitch_ceiling_hz"]),
+            f"analysis.qualification.pitch: pitch_floor_hz ({float(wide['pitch_floor_hz']):g}) must be below "
+            f"pitch_ceiling_hz ({float(wide['pitch_ceiling_hz']):g})",
+        )
         gamma = float(analysis["dr"]["gamma"])
         f_a_low, f_b_high = f_low * gamma, f_low * gamma**4
-        need(f_b_high <= f_high + 1e-9,
-             f"analysis.dr.gamma ({gamma:g}): f_B = f_low_hz * gamma^4 = {f_b_high:.1f} Hz lies above the glides' "
-             f"stimuli.glide.f_high_hz ({f_high:g}); no glide could be full (the paper: gamma = 2^(1/5), "
-             f"f_A..f_B = 229.7..348.2 Hz inside 200..400 Hz)")
-        need(floor <= f_a_low and f_b_high <= ceiling,
-             f"analysis.pitch: the range {floor:g}..{ceiling:g} Hz must contain f_A..f_B = {f_a_low:.1f}.."
-             f"{f_b_high:.1f} Hz (analysis.dr.gamma, stimuli.glide.f_low_hz), else no glide can be full")
+        need(
+            f_b_high <= f_high + 1e-9,
+            f"analysis.dr.gamma ({gamma:g}): f_B = f_low_hz * gamma^4 = {f_b_high:.1f} Hz lies above the glides' "
+            f"stimuli.glide.f_high_hz ({f_high:g}); no glide could be full (the paper: gamma = 2^(1/5), "
+            f"f_A..f_B = 229.7..348.2 Hz inside 200..400 Hz)",
+        )
+        need(
+            floor <= f_a_low and f_b_high <= ceiling,
+            f"analysis.pitch: the range {floor:g}..{ceiling:g} Hz must contain f_A..f_B = {f_a_low:.1f}.."
+            f"{f_b_high:.1f} Hz (analysis.dr.gamma, stimuli.glide.f_low_hz), else no glide can be full",
+        )
         _check_analysis_windows(config, need)
         q = analysis["qualification"]["range_quantiles"]
         need(q[0] < q[1], f"analysis.qualification.range_quantiles {list(q)} must be increasing (low, high)")
@@ -174,16 +196,22 @@ def check_relations(config: dict[str, Any]) -> None:
             lo, hi = formants[key]
             need(lo < hi, f"formants.{key} {list(formants[key])} must be increasing (low, high)")
         lo, hi = formants["formant_bounds_hz"]
-        need(lo <= formants["f1_search_hz"][0] and formants["f1_search_hz"][1] <= hi,
-             f"formants.f1_search_hz {list(formants['f1_search_hz'])} must lie inside formants.formant_bounds_hz "
-             f"{list(formants['formant_bounds_hz'])}")
-        need(formants["max_hz"] <= hi, f"formants.max_hz ({formants['max_hz']:g}) must not exceed the upper "
-                                       f"formants.formant_bounds_hz ({hi:g})")
+        need(
+            lo <= formants["f1_search_hz"][0] and formants["f1_search_hz"][1] <= hi,
+            f"formants.f1_search_hz {list(formants['f1_search_hz'])} must lie inside formants.formant_bounds_hz "
+            f"{list(formants['formant_bounds_hz'])}",
+        )
+        need(
+            formants["max_hz"] <= hi,
+            f"formants.max_hz ({formants['max_hz']:g}) must not exceed the upper formants.formant_bounds_hz ({hi:g})",
+        )
     insilico, simulator = config.get("insilico"), config.get("simulator")
     if insilico and simulator:
-        need(insilico["source"] in simulator["sources"],
-             f"insilico.source ({insilico['source']}) must be one of simulator.sources {list(simulator['sources'])}: "
-             f"the singers' feed-forward map is that source's calibration")
+        need(
+            insilico["source"] in simulator["sources"],
+            f"insilico.source ({insilico['source']}) must be one of simulator.sources {list(simulator['sources'])}: "
+            f"the singers' feed-forward map is that source's calibration",
+        )
     if problems:
         raise ConfigError(
             f"inconsistent configuration ({len(problems)} problem(s)); fix these keys in the config file:\n"
@@ -220,13 +248,14 @@ def validate_config(config: dict[str, Any], schema_path: str | Path = SCHEMA) ->
                 missing = [k for k in err.validator_value if k not in err.instance]
                 where = f"section {key}" if key != "<top level>" else "the config file"
                 for k in missing:
-                    lines.append(f"  {key + '.' if key != '<top level>' else ''}{k}: missing from {where} (deleted?); "
-                                 f"restore it from the project's config/config.yaml")
+                    lines.append(
+                        f"  {key + '.' if key != '<top level>' else ''}{k}: missing from {where} (deleted?); "
+                        f"restore it from the project's config/config.yaml"
+                    )
                 continue
             lines.append(f"  {key}: {err.message}")
         raise ConfigError(
-            f"invalid configuration ({len(errors)} problem(s)); fix these keys in the config file:\n"
-            + "\n".join(lines)
+            f"invalid configuration ({len(errors)} problem(s)); fix these keys in the config file:\n" + "\n".join(lines)
         )
 
 
@@ -285,8 +314,9 @@ def _check_override_keys(base: dict, overrides: dict, where: str) -> None:
         if key not in base:
             if where.rsplit(".", 1)[-1] in OPEN_SECTIONS:
                 continue
-            raise KeyError(f"{where}.{key} is not a key of the simulator section (have: {', '.join(base)}); "
-                           "fix config/config.yaml")
+            raise KeyError(
+                f"{where}.{key} is not a key of the simulator section (have: {', '.join(base)}); fix config/config.yaml"
+            )
         if isinstance(value, dict) and isinstance(base[key], dict):
             _check_override_keys(base[key], value, f"{where}.{key}")
 
@@ -304,8 +334,9 @@ def variant_config(sim_cfg: dict, source: str) -> dict:
         section does not have (a typo would otherwise be ignored).
     """
     if source not in SIMULATOR_SOURCES:
-        raise KeyError(f"simulator source {source!r} unknown (have: {', '.join(SIMULATOR_SOURCES)}); "
-                       "see simulator.sources")
+        raise KeyError(
+            f"simulator source {source!r} unknown (have: {', '.join(SIMULATOR_SOURCES)}); see simulator.sources"
+        )
     overrides = (sim_cfg.get("variants") or {}).get(source, {})
     _check_override_keys(sim_cfg, overrides, f"simulator.variants.{source}")
     out = deep_merge({k: v for k, v in sim_cfg.items() if k != "variants"}, overrides)

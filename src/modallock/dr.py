@@ -59,7 +59,7 @@ import numba
 import numpy as np
 
 #: ``gamma`` of the paper: the octave cut into five log-equal parts.
-GAMMA = 2.0 ** 0.2
+GAMMA = 2.0**0.2
 #: Lower end of the octave glides (paper: 200 Hz to 400 Hz).
 F_LOW_HZ = 200.0
 

@@ -65,13 +65,13 @@ def process_kind(argv: list[str]) -> str:
             i += 1
         if i < len(rest) and rest[i] == "-m":
             is_snakemake = i + 1 < len(rest) and rest[i + 1] == "snakemake"
-            rest = rest[i + 2:]
+            rest = rest[i + 2 :]
         elif i < len(rest):
             script = rest[i]
             if SCRIPTS_DIR in os.path.normpath(script):
                 return "job"
             is_snakemake = os.path.basename(script) == "snakemake"
-            rest = rest[i + 1:]
+            rest = rest[i + 1 :]
         else:
             return ""
     else:
@@ -79,8 +79,11 @@ def process_kind(argv: list[str]) -> str:
     if not is_snakemake:
         return ""
     for k, arg in enumerate(rest):
-        value = arg.split("=", 1)[1] if arg.startswith("--mode=") else (
-            rest[k + 1] if arg == "--mode" and k + 1 < len(rest) else None)
+        value = (
+            arg.split("=", 1)[1]
+            if arg.startswith("--mode=")
+            else (rest[k + 1] if arg == "--mode" and k + 1 < len(rest) else None)
+        )
         if value in JOB_MODE_ARGS:
             return "job"
     return "run"

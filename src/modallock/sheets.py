@@ -38,8 +38,9 @@ class SheetError(ValueError):
     """A sheet (subjects.tsv, trials.csv) is malformed; the message names file, row and fix."""
 
 
-def check_columns(path: Path, columns, required, optional, header: str, separator: str,
-                  error: type[ValueError] = SheetError) -> None:
+def check_columns(
+    path: Path, columns, required, optional, header: str, separator: str, error: type[ValueError] = SheetError
+) -> None:
     """Stop with ``error`` naming ``path`` if a required column is missing or an unknown one is present.
 
     Parameters
@@ -58,8 +59,7 @@ def check_columns(path: Path, columns, required, optional, header: str, separato
     missing = [c for c in required if c not in columns]
     if missing:
         raise error(
-            f"{path}: missing column(s) {', '.join(missing)}; the header must be {header} "
-            f"(found: {', '.join(columns)})"
+            f"{path}: missing column(s) {', '.join(missing)}; the header must be {header} (found: {', '.join(columns)})"
         )
     unknown = [c for c in columns if c not in tuple(required) + tuple(optional)]
     if unknown:
@@ -78,9 +78,7 @@ def _as_int(value: str, path: Path, row: int, column: str, minimum: int) -> int:
         )
     number = int(text)
     if number < minimum:
-        raise SheetError(
-            f"{path}, row {row} (line {row + 1}): column '{column}' must be >= {minimum}, got {number}"
-        )
+        raise SheetError(f"{path}, row {row} (line {row + 1}): column '{column}' must be >= {minimum}, got {number}")
     return number
 
 
@@ -125,11 +123,19 @@ def read_subjects(path: str | Path) -> pd.DataFrame:
             f"inside a value (often in 'notes') splits it: replace that tab by a space"
         ) from None
     except (pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise SheetError(f"{path} is not a readable tab-separated sheet ({exc}); write it as UTF-8 text with "
-                         f"the header subject_id, n_blocks, seed, synthetic, notes") from None
+        raise SheetError(
+            f"{path} is not a readable tab-separated sheet ({exc}); write it as UTF-8 text with "
+            f"the header subject_id, n_blocks, seed, synthetic, notes"
+        ) from None
     raw.columns = [c.strip() for c in raw.columns]
-    check_columns(path, list(raw.columns), REQUIRED_COLUMNS, OPTIONAL_COLUMNS,
-                  "tab-separated subject_id, n_blocks, seed, synthetic, notes", "tab")
+    check_columns(
+        path,
+        list(raw.columns),
+        REQUIRED_COLUMNS,
+        OPTIONAL_COLUMNS,
+        "tab-separated subject_id, n_blocks, seed, synthetic, notes",
+        "tab",
+    )
     if raw.empty:
         raise SheetError(f"{path}: no subjects listed; add at least one row")
     records = []

@@ -29,9 +29,7 @@ def script_log(snakemake):
         return
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", buffering=1) as fh, redirect_stderr(fh), redirect_stdout(fh):
-        logging.basicConfig(
-            stream=fh, level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s", force=True
-        )
+        logging.basicConfig(stream=fh, level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s", force=True)
         logging.captureWarnings(True)
         log = logging.getLogger(f"modallock.{snakemake.rule}")
         try:
@@ -59,6 +57,11 @@ def progress(items, log: logging.Logger, label: str, total: int | None = None, e
         now = time.monotonic()
         if now - last >= every_s:
             last = now
-            log.info("%s: %d/%s%s", label, k, total if total is not None else "?",
-                     f" ({100 * k / total:.0f} %)" if total else "")
+            log.info(
+                "%s: %d/%s%s",
+                label,
+                k,
+                total if total is not None else "?",
+                f" ({100 * k / total:.0f} %)" if total else "",
+            )
     log.info("%s: done, %d item(s)", label, k)

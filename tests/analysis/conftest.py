@@ -53,8 +53,9 @@ def voice(f0_hz: np.ndarray, fs: int, amplitude: float = 0.3, rng=None) -> np.nd
     return x
 
 
-def write_recording(folder: Path, stimuli_cfg: dict, conditions=CONDITIONS, behaviour: str = "pass",
-                    fs: int = FS, seed: int = 0) -> pd.DataFrame:
+def write_recording(
+    folder: Path, stimuli_cfg: dict, conditions=CONDITIONS, behaviour: str = "pass", fs: int = FS, seed: int = 0
+) -> pd.DataFrame:
     """Write ``folder/session.wav`` + ``folder/trials.csv``; return trials with a truth column.
 
     Returns
@@ -72,8 +73,16 @@ def write_recording(folder: Path, stimuli_cfg: dict, conditions=CONDITIONS, beha
         on = (t >= 0.1) & (t <= spec.total_s + 0.2)
         x = voice(true_f0(spec, t, behaviour), fs, rng=rng) * on
         chunks.append(x)
-        rows.append({"trial": trial, "vowel": c.vowel, "direction": c.direction, "speed": c.speed,
-                     "glide_onset_s": round(pos, 6), "spec": spec})
+        rows.append(
+            {
+                "trial": trial,
+                "vowel": c.vowel,
+                "direction": c.direction,
+                "speed": c.speed,
+                "glide_onset_s": round(pos, 6),
+                "spec": spec,
+            }
+        )
         pos += n / fs
     chunks.append(np.zeros(int(0.5 * fs)))
     sf.write(folder / "session.wav", np.concatenate(chunks), fs, subtype="PCM_16")

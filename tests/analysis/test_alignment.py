@@ -27,11 +27,20 @@ ORDER = list(CONDITIONS) + [CONDITIONS[k] for k in (5, 2, 7, 0)]
 def session(config):
     """Playback (16 kHz) and schedule of a 12-trial session."""
     stimuli_cfg = deep_update(config["stimuli"], {"sample_rate_hz": FS})
-    trial_list = pd.DataFrame([{"trial": i, "block": 1, "vowel": c.vowel, "direction": c.direction, "speed": c.speed}
-                               for i, c in enumerate(ORDER, start=1)])
+    trial_list = pd.DataFrame(
+        [
+            {"trial": i, "block": 1, "vowel": c.vowel, "direction": c.direction, "speed": c.speed}
+            for i, c in enumerate(ORDER, start=1)
+        ]
+    )
     cues = {(v, d): cue(v, d, stimuli_cfg, PROJECT) for v in ("a", "i") for d in ("rise", "fall")}
-    glides = {(d, s): reference_glide(GlideSpec.from_config(stimuli_cfg, d, s), FS, stimuli_cfg["amplitude"],
-                                      stimuli_cfg["glide"]["ramp_s"]) for d in ("rise", "fall") for s in ("fast", "slow")}
+    glides = {
+        (d, s): reference_glide(
+            GlideSpec.from_config(stimuli_cfg, d, s), FS, stimuli_cfg["amplitude"], stimuli_cfg["glide"]["ramp_s"]
+        )
+        for d in ("rise", "fall")
+        for s in ("fast", "slow")
+    }
     play = session_playback(trial_list, cues, glides, stimuli_cfg, config["session"]).astype(np.float64)
     return play, schedule(trial_list, stimuli_cfg, config["session"]), stimuli_cfg
 
@@ -53,11 +62,13 @@ def make_recording(folder, session, offset_s, drift_ppm, loopback=True, seed=0, 
             lag = rng.uniform(0.06, 0.2)
             t = np.arange(int((spec.total_s + 0.2 - lag) * FS)) / FS + lag
             i0 = int(round((onset) * FS)) + int(round(lag * FS))
-            ch_voice[i0:i0 + t.size] += voice(true_f0(spec, t), FS, rng=rng)
+            ch_voice[i0 : i0 + t.size] += voice(true_f0(spec, t), FS, rng=rng)
     channels = [ch_voice]
     if loopback:
-        channels.append(0.3 * np.interp((tau - offset_s) / scale, np.arange(len(play)) / FS, play, left=0, right=0)
-                        + rng.normal(0.0, 0.001, n))
+        channels.append(
+            0.3 * np.interp((tau - offset_s) / scale, np.arange(len(play)) / FS, play, left=0, right=0)
+            + rng.normal(0.0, 0.001, n)
+        )
     folder.mkdir(parents=True, exist_ok=True)
     sf.write(folder / "session.wav", np.column_stack(channels), FS, subtype="PCM_16")
     sched.to_csv(folder / "trials.csv", index=False)
@@ -88,8 +99,16 @@ def test_loopback_finds_offset_and_drift(tmp_path, session, config, playback_wav
     assert abs(row.drift_ppm - drift_ppm) < 1.0, row.drift_ppm
     assert row.confidence >= config["recordings"]["alignment"]["min_confidence"]
     np.testing.assert_allclose(trials["glide_onset_s"], true_onsets, atol=0.001)
-    assert list(trials.columns) == ["session", "trial", "vowel", "direction", "speed", "glide_onset_s",
-                                    "scheduled_onset_s", "file"]
+    assert list(trials.columns) == [
+        "session",
+        "trial",
+        "vowel",
+        "direction",
+        "speed",
+        "glide_onset_s",
+        "scheduled_onset_s",
+        "file",
+    ]
 
 
 @pytest.mark.parametrize("offset_s, drift_ppm", [(0.3, 0.0), (4.6, 100.0), (20.0, -100.0)])
@@ -110,10 +129,24 @@ def test_aligned_schedule_gives_the_glides_of_a_correct_schedule(tmp_path, sessi
     true_onsets = make_recording(folder, session, 9.7, 80.0)
     _, trials = align(folder, session, config, 1, playback_wav)
     _, _, stimuli_cfg = session
-    aligned = analyse_subject("P03", folder, "real", config["recordings"], stimuli_cfg, config["analysis"],
-                              aligned_onsets=dict(zip(trials["trial"], trials["glide_onset_s"])))["glides"]
-    exact = analyse_subject("P03", folder, "real", config["recordings"], stimuli_cfg, config["analysis"],
-                            aligned_onsets=dict(zip(trials["trial"], true_onsets)))["glides"]
+    aligned = analyse_subject(
+        "P03",
+        folder,
+        "real",
+        config["recordings"],
+        stimuli_cfg,
+        config["analysis"],
+        aligned_onsets=dict(zip(trials["trial"], trials["glide_onset_s"])),
+    )["glides"]
+    exact = analyse_subject(
+        "P03",
+        folder,
+        "real",
+        config["recordings"],
+        stimuli_cfg,
+        config["analysis"],
+        aligned_onsets=dict(zip(trials["trial"], true_onsets)),
+    )["glides"]
     assert aligned["included"].all()
     np.testing.assert_allclose(aligned["dr"], exact["dr"], atol=0.01)
     # without the alignment the schedule is 9.7 s off: the schedule check stops the subject
@@ -124,16 +157,22 @@ def test_aligned_schedule_gives_the_glides_of_a_correct_schedule(tmp_path, sessi
 def test_no_voice_is_an_ambiguous_estimate(tmp_path, session, config):
     folder = tmp_path / "P04"
     make_recording(folder, session, 5.0, 0.0, loopback=False, voiced=False)
-    with pytest.raises(RecordingError, match=r"session.wav: the voice alignment is ambiguous \(confidence .*record a "
-                                             r"loopback channel"):
+    with pytest.raises(
+        RecordingError,
+        match=r"session.wav: the voice alignment is ambiguous \(confidence .*record a "
+        r"loopback channel",
+    ):
         align(folder, session, config, None)
 
 
 def test_wrong_loopback_channel_is_an_ambiguous_estimate(tmp_path, session, config, playback_wav):
     folder = tmp_path / "P05"
     make_recording(folder, session, 5.0, 0.0)
-    with pytest.raises(RecordingError, match=r"the loopback alignment is ambiguous .*Check that "
-                                             r"recordings.sync_channel is the loopback"):
+    with pytest.raises(
+        RecordingError,
+        match=r"the loopback alignment is ambiguous .*Check that "
+        r"recordings.sync_channel is the loopback",
+    ):
         align(folder, session, config, 0, playback_wav)  # channel 0 is the voice
 
 

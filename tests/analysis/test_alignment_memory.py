@@ -43,8 +43,10 @@ def write_loopback_session(folder, playback, stimuli_cfg, minutes, fs, fs_play, 
     rng = np.random.default_rng(0)
     onsets = 5.0 + np.cumsum(rng.uniform(10.0, 14.0, int(minutes * 60 / 12)))
     onsets = onsets[onsets < minutes * 60 - 20]
-    rows = [{"trial": i + 1, "vowel": v, "direction": d, "speed": s, "glide_onset_s": round(float(o), 3)}
-            for i, (o, (v, d, s)) in enumerate(zip(onsets, CONDITIONS * len(onsets)))]
+    rows = [
+        {"trial": i + 1, "vowel": v, "direction": d, "speed": s, "glide_onset_s": round(float(o), 3)}
+        for i, (o, (v, d, s)) in enumerate(zip(onsets, CONDITIONS * len(onsets)))
+    ]
     folder.mkdir(parents=True)
     pd.DataFrame(rows).to_csv(folder / "trials.csv", index=False)
     n_rec, n_play = int(minutes * 60 * fs), int(minutes * 60 * fs_play)
@@ -54,9 +56,8 @@ def write_loopback_session(folder, playback, stimuli_cfg, minutes, fs, fs_play, 
         for out, rate, shift in ((loop, fs, offset_s), (play, fs_play, 0.0)):
             g = 0.3 * reference_glide(spec, rate, 1.0, 0.01)
             a = int(round((row["glide_onset_s"] + shift) * rate))
-            out[a:a + g.size] += g[: max(0, min(g.size, out.size - a))]
-    sf.write(folder / "session.wav", np.column_stack([0.001 * rng.standard_normal(n_rec), loop]), fs,
-             subtype="PCM_16")
+            out[a : a + g.size] += g[: max(0, min(g.size, out.size - a))]
+    sf.write(folder / "session.wav", np.column_stack([0.001 * rng.standard_normal(n_rec), loop]), fs, subtype="PCM_16")
     sf.write(playback, play, fs_play, subtype="PCM_16")
     return n_rec
 
@@ -66,8 +67,10 @@ def test_the_loopback_alignment_holds_stretches_not_the_channel(tmp_path, config
     recording, each glide a few seconds. Before, the whole loopback channel (77 MB as float64)
     and its spectrogram (complex, every bin) were held at once."""
     fs, fs_play, offset_s = 16000, 22050, 2.5
-    rec_cfg = deep_update(config["recordings"], {"align": True, "sync_channel": 1,
-                                                 "alignment": {"max_offset_s": 10.0, "template_s": 20.0}})
+    rec_cfg = deep_update(
+        config["recordings"],
+        {"align": True, "sync_channel": 1, "alignment": {"max_offset_s": 10.0, "template_s": 20.0}},
+    )
     folder, playback = tmp_path / "M01", tmp_path / "M01.wav"
     n = write_loopback_session(folder, playback, config["stimuli"], 10.0, fs, fs_play, offset_s)
     tracemalloc.start()

@@ -51,8 +51,9 @@ def test_f0_accuracy_and_time_axis(passing, passing_recording, config):
 def test_dr_from_praat_matches_dr_of_the_true_track(passing, passing_recording, config):
     glides = passing["glides"]
     assert list(glides.columns) == list(GLIDE_COLUMNS)
-    for tr, row in zip(pd.read_csv(passing_recording / "trials.csv").itertuples(index=False),
-                       glides.itertuples(index=False)):
+    for tr, row in zip(
+        pd.read_csv(passing_recording / "trials.csv").itertuples(index=False), glides.itertuples(index=False)
+    ):
         spec = GlideSpec.from_config(config["stimuli"], tr.direction, tr.speed)
         t = np.arange(0.1, spec.total_s + 0.2, 0.001)
         truth = duration_ratio(t, true_f0(spec, t))
@@ -83,8 +84,13 @@ def test_failure_patterns_disqualify(tmp_path, make_recording, config, behaviour
 def test_failure_criteria_are_configurable():
     t = np.linspace(0, 2, 200)
     ref = 200 * 2 ** (t / 2)
-    crit = {"min_voiced_frames": 20, "range_quantiles": [0.05, 0.95], "octave_min_offset_octaves": 0.5,
-            "min_reference_correlation": 0.6, "min_range_octaves": 0.25}
+    crit = {
+        "min_voiced_frames": 20,
+        "range_quantiles": [0.05, 0.95],
+        "octave_min_offset_octaves": 0.5,
+        "min_reference_correlation": 0.6,
+        "min_range_octaves": 0.25,
+    }
     assert failure_pattern(t, ref, ref, crit)[0] == ""
     assert failure_pattern(t, 2 * ref, ref, crit)[0] == "octave"
     assert failure_pattern(t, 0.5 * ref, ref, crit)[0] == "octave"
@@ -134,9 +140,11 @@ def test_textgrid_opens_in_praat(passing, tmp_path):
     assert tiers == 3
     g = passing["glides"]
     # the glide tier holds 8 labelled windows; DR_outer 8 intervals at session time
-    labels = [parselmouth.praat.call(grid, "Get label of interval", 1, i)
-              for i in range(1, parselmouth.praat.call(grid, "Get number of intervals", 1) + 1)]
-    assert [l for l in labels if l][:2] == ["fast-fall-a #1", "fast-fall-i #2"]
+    labels = [
+        parselmouth.praat.call(grid, "Get label of interval", 1, i)
+        for i in range(1, parselmouth.praat.call(grid, "Get number of intervals", 1) + 1)
+    ]
+    assert [label for label in labels if label][:2] == ["fast-fall-a #1", "fast-fall-i #2"]
     n_outer = parselmouth.praat.call(grid, "Get number of intervals", 2)
     starts = [parselmouth.praat.call(grid, "Get start time of interval", 2, i) for i in range(1, n_outer + 1)]
     onset1 = 0.5  # LEAD_IN_S of the test recording

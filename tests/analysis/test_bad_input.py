@@ -46,6 +46,7 @@ def edit_trials(folder, edit):
 
 # --- schedules that cannot be right ---------------------------------------------------------------
 
+
 def _set(table, row, column, value):
     table.loc[row, column] = value
 
@@ -54,14 +55,20 @@ def _set(table, row, column, value):
     "edit, message",
     [
         # trial 8 at trial 3's onset: the same audio counted twice
-        (lambda t: _set(t, 7, "glide_onset_s", t.loc[2, "glide_onset_s"]),
-         r"row 8 \(trial 8\) and row 7 \(trial 7\): glide_onset_s .* is not after"),
+        (
+            lambda t: _set(t, 7, "glide_onset_s", t.loc[2, "glide_onset_s"]),
+            r"row 8 \(trial 8\) and row 7 \(trial 7\): glide_onset_s .* is not after",
+        ),
         # two trials' onsets swapped: a glide's DR in another condition's cell
-        (lambda t: t.__setitem__("glide_onset_s", t["glide_onset_s"].to_numpy()[[0, 1, 3, 2, 4, 5, 6, 7]]),
-         r"row 4 \(trial 4\) and row 3 \(trial 3\): glide_onset_s .* not after .*onsets must increase"),
+        (
+            lambda t: t.__setitem__("glide_onset_s", t["glide_onset_s"].to_numpy()[[0, 1, 3, 2, 4, 5, 6, 7]]),
+            r"row 4 \(trial 4\) and row 3 \(trial 3\): glide_onset_s .* not after .*onsets must increase",
+        ),
         # overlapping glide windows
-        (lambda t: _set(t, 3, "glide_onset_s", t.loc[2, "glide_onset_s"] + 1.0),
-         r"row 4 \(trial 4\) and row 3 \(trial 3\): the glide .* overlaps the previous one"),
+        (
+            lambda t: _set(t, 3, "glide_onset_s", t.loc[2, "glide_onset_s"] + 1.0),
+            r"row 4 \(trial 4\) and row 3 \(trial 3\): the glide .* overlaps the previous one",
+        ),
     ],
     ids=["duplicated_onset", "swapped_onsets", "overlap"],
 )
@@ -110,6 +117,7 @@ def test_a_few_disagreeing_trials_are_reported_in_the_diagnostics_only(recording
 
 # --- samples that are not numbers, formats that are not trusted ----------------------------------
 
+
 def _float_wav(folder, damage):
     x, fs = sf.read(folder / "session.wav", dtype="float32")
     damage(x, fs)
@@ -121,11 +129,14 @@ def test_nan_samples_are_refused_with_file_and_time(recording, config):
 
     def damage(x, fs):
         i = int((onset + 0.5) * fs)
-        x[i:i + 100] = np.nan
+        x[i : i + 100] = np.nan
 
     _float_wav(recording, damage)
-    with pytest.raises(RecordingError, match=r"session.wav: 100 sample\(s\) are not numbers .* the first at "
-                                             rf"{onset + 0.5:.3f} s"):
+    with pytest.raises(
+        RecordingError,
+        match=r"session.wav: 100 sample\(s\) are not numbers .* the first at "
+        rf"{onset + 0.5:.3f} s",
+    ):
         load(recording, config)
 
 
@@ -163,15 +174,17 @@ def test_24_bit_and_float_wav_give_the_16_bit_result(recording, config, subtype)
 def test_only_the_analysed_channel_of_the_windows_is_read(recording, config):
     mono, fs = sf.read(recording / "session.wav")
     sf.write(recording / "session.wav", np.c_[np.full_like(mono, 0.9), mono], fs)
-    rec = load_recording("R01", recording, {**config["recordings"], "channel": 1}, config["stimuli"],
-                         config["analysis"]["window"])
+    rec = load_recording(
+        "R01", recording, {**config["recordings"], "channel": 1}, config["stimuli"], config["analysis"]["window"]
+    )
     with sf.SoundFile(str(recording / "session.wav")) as fh:
         x = rec.read_span(fh, fs, 3 * fs)
     assert x.dtype == np.float64 and x.shape == (2 * fs,)
-    np.testing.assert_allclose(x, mono[fs:3 * fs], atol=1e-4)
+    np.testing.assert_allclose(x, mono[fs : 3 * fs], atol=1e-4)
 
 
 # --- file paths, content, layout -----------------------------------------------------------------
+
 
 @pytest.mark.parametrize("name", ["/tmp/elsewhere/trial01.wav", "../R02/session.wav", "takes/../../x.wav"])
 def test_file_paths_that_leave_the_subject_folder_are_refused(recording, config, name):
@@ -186,8 +199,11 @@ def test_inputs_are_exactly_the_files_read(recording):
     shutil.copy(recording / "session.wav", recording / "unused.wav")
     assert recording_inputs(recording) == [str(recording / "trials.csv"), str(recording / "session.wav")]
     edit_trials(recording, lambda t: t.__setitem__("file", ["takes/a.wav"] * 4 + ["session.wav"] * 4))
-    assert recording_inputs(recording) == [str(recording / "trials.csv"), str(recording / "takes/a.wav"),
-                                           str(recording / "session.wav")]
+    assert recording_inputs(recording) == [
+        str(recording / "trials.csv"),
+        str(recording / "takes/a.wav"),
+        str(recording / "session.wav"),
+    ]
 
 
 def test_content_digest_sees_a_replaced_file_with_an_older_time_stamp(tmp_path, recording, make_recording):
@@ -226,16 +242,18 @@ def test_folders_that_are_not_analysed_are_named(tmp_path, make_recording):
     assert discover_subjects(root) == ["NEW4"]
     notes = layout_notes(root)
     assert any("NEW2 is not analysed: it has 'Trials.csv'" in n and "lower case" in n for n in notes)
-    assert any("batch1 is not analysed: it holds subject folders one level down" in n and "NEW3" in n
-               for n in notes)
+    assert any("batch1 is not analysed: it holds subject folders one level down" in n and "NEW3" in n for n in notes)
 
 
 # --- sheets ---------------------------------------------------------------------------------------
 
+
 def test_tab_inside_notes_names_the_sheet(tmp_path):
     path = tmp_path / "subjects.tsv"
     path.write_text("subject_id\tn_blocks\tseed\tsynthetic\tnotes\nS1\t2\t\t\tfirst\tday\n")
-    with pytest.raises(SheetError, match=r"subjects.tsv, line 2: 6 tab-separated fields, the header has 5; a tab inside a value"):
+    with pytest.raises(
+        SheetError, match=r"subjects.tsv, line 2: 6 tab-separated fields, the header has 5; a tab inside a value"
+    ):
         read_subjects(path)
 
 
@@ -253,26 +271,41 @@ def test_full_disk_names_the_file(tmp_path, recording, config):
     out["subject"].to_csv(tmp_path / "R01s.csv", index=False)
     (tmp_path / "ex.tsv").write_text("subject\ttrial\treason\n")
     with pytest.raises(OSError, match=r"cannot write /dev/full: No space left on device .*free space") as err:
-        run_aggregate([tmp_path / "R01.csv"], [tmp_path / "R01s.csv"], tmp_path / "ex.tsv", "/dev/full",
-                      tmp_path / "s.csv", tmp_path / "m.csv")
+        run_aggregate(
+            [tmp_path / "R01.csv"],
+            [tmp_path / "R01s.csv"],
+            tmp_path / "ex.tsv",
+            "/dev/full",
+            tmp_path / "s.csv",
+            tmp_path / "m.csv",
+        )
     assert err.value.errno == errno.ENOSPC
 
 
 # --- configuration relations, deleted sections, keys written twice -------------------------------
 
+
 @pytest.mark.parametrize(
     "overrides, message",
     [
-        ({"analysis": {"pitch": {"pitch_floor_hz": 500.0}}},
-         r"analysis.pitch.pitch_floor_hz \(500\) must be below analysis.pitch.pitch_ceiling_hz \(400\)"),
-        ({"analysis": {"qualification": {"range_quantiles": [0.95, 0.05]}}},
-         r"analysis.qualification.range_quantiles \[0.95, 0.05\] must be increasing"),
+        (
+            {"analysis": {"pitch": {"pitch_floor_hz": 500.0}}},
+            r"analysis.pitch.pitch_floor_hz \(500\) must be below analysis.pitch.pitch_ceiling_hz \(400\)",
+        ),
+        (
+            {"analysis": {"qualification": {"range_quantiles": [0.95, 0.05]}}},
+            r"analysis.qualification.range_quantiles \[0.95, 0.05\] must be increasing",
+        ),
         ({"analysis": {"dr": {"gamma": 1.9}}}, r"analysis.dr.gamma \(1.9\): f_B = .* lies above"),
-        ({"analysis": {"pitch": {"pitch_floor_hz": 250.0}}},
-         r"analysis.pitch: the range 250..400 Hz must contain f_A..f_B = 229.7..348.2 Hz"),
+        (
+            {"analysis": {"pitch": {"pitch_floor_hz": 250.0}}},
+            r"analysis.pitch: the range 250..400 Hz must contain f_A..f_B = 229.7..348.2 Hz",
+        ),
         ({"stimuli": {"glide": {"f_low_hz": 500.0}}}, r"stimuli.glide.f_low_hz \(500\) must be below"),
-        ({"analysis": {"qualification": {"pitch": {"pitch_floor_hz": 1200.0}}}},
-         r"analysis.qualification.pitch: pitch_floor_hz \(1200\) must be below"),
+        (
+            {"analysis": {"qualification": {"pitch": {"pitch_floor_hz": 1200.0}}}},
+            r"analysis.qualification.pitch: pitch_floor_hz \(1200\) must be below",
+        ),
         ({"recordings": {"sync_channel": 0}}, r"recordings.sync_channel \(0\) is the analysed recordings.channel"),
     ],
 )
@@ -294,8 +327,11 @@ def test_deleted_section_and_duplicate_key(tmp_path, config):
     text = (PROJECT / "config" / "config.yaml").read_text()
     path = tmp_path / "config.yaml"
     path.write_text(text.replace("    margin_after_s: 0.25\n", "    margin_after_s: 0.25\n    margin_after_s: 0.5\n"))
-    with pytest.raises(ConfigError, match=r"config.yaml: key 'margin_after_s' is written twice \(lines \d+ and "
-                                          r"\d+\).*delete one"):
+    with pytest.raises(
+        ConfigError,
+        match=r"config.yaml: key 'margin_after_s' is written twice \(lines \d+ and "
+        r"\d+\).*delete one",
+    ):
         load_config(path)
     assert yaml.safe_load(path.read_text())["analysis"]["window"]["margin_after_s"] == 0.5  # what YAML did
 
@@ -323,14 +359,24 @@ def test_reading_the_windows_of_a_long_stereo_session_costs_the_windows_only(tmp
     folder.mkdir()
     sf.write(folder / "session.wav", np.zeros((minutes * 60 * fs, 2), np.int16), fs, subtype="PCM_16")
     onsets = np.arange(5.0, minutes * 60 - 10, 25.0)
-    pd.DataFrame({"trial": np.arange(1, onsets.size + 1), "vowel": "a", "direction": "rise", "speed": "slow",
-                  "glide_onset_s": onsets}).to_csv(folder / "trials.csv", index=False)
-    rec = load_recording("M01", folder, {**config["recordings"], "channel": 1}, config["stimuli"],
-                         config["analysis"]["window"])
+    pd.DataFrame(
+        {
+            "trial": np.arange(1, onsets.size + 1),
+            "vowel": "a",
+            "direction": "rise",
+            "speed": "slow",
+            "glide_onset_s": onsets,
+        }
+    ).to_csv(folder / "trials.csv", index=False)
+    rec = load_recording(
+        "M01", folder, {**config["recordings"], "channel": 1}, config["stimuli"], config["analysis"]["window"]
+    )
     tracemalloc.start()
     with sf.SoundFile(str(folder / "session.wav")) as fh:
-        n = sum(rec.read_span(fh, int(r.window_start_s * fs), int(r.window_end_s * fs)).size
-                for r in rec.trials.itertuples(index=False))
+        n = sum(
+            rec.read_span(fh, int(r.window_start_s * fs), int(r.window_end_s * fs)).size
+            for r in rec.trials.itertuples(index=False)
+        )
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     whole_float64 = minutes * 60 * fs * 2 * 8

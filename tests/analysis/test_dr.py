@@ -44,9 +44,20 @@ def test_critical_frequencies_match_the_paper():
 # at 1.59 s.
 I_GLIDE_KNOTS = np.array(
     [
-        (0.05, 0.98), (0.30, 0.97), (0.52, 0.80), (0.77, 0.60), (0.95, 0.45), (1.03, 0.40),
-        (1.06, 0.33), (1.12, 0.43), (1.16, 0.43), (1.20, 0.36), (1.40, 0.30), (1.59, 0.20),
-        (1.75, 0.05), (1.95, 0.03),
+        (0.05, 0.98),
+        (0.30, 0.97),
+        (0.52, 0.80),
+        (0.77, 0.60),
+        (0.95, 0.45),
+        (1.03, 0.40),
+        (1.06, 0.33),
+        (1.12, 0.43),
+        (1.16, 0.43),
+        (1.20, 0.36),
+        (1.40, 0.30),
+        (1.59, 0.20),
+        (1.75, 0.05),
+        (1.95, 0.03),
     ]
 )
 
@@ -149,7 +160,7 @@ def test_batch_matches_single_calls():
     f = np.vstack([r[1] for r in rows])
     batch = duration_ratio_batch(t, f)
     single = [duration_ratio(ti, fi) for ti, fi in zip(t, f)]
-    for k, field in enumerate(DurationRatio._fields):
+    for k in range(len(DurationRatio._fields)):
         np.testing.assert_allclose(batch[k], [s[k] for s in single], equal_nan=True)
     shared = duration_ratio_batch(t[0], f[:3])
     np.testing.assert_allclose(shared.dr, [duration_ratio(t[0], fi).dr for fi in f[:3]], equal_nan=True)

@@ -17,7 +17,7 @@ from modallock import dr
 from modallock.analysis.glides import glide_fullness
 
 HAND_EDGES = 200.0 * 2.0 ** (0.2 + 0.06 * np.arange(11))  # by hand, see the module docstring
-HAND_CRITICAL = tuple(200.0 * 2.0 ** e for e in (0.2, 0.4, 0.6, 0.8))
+HAND_CRITICAL = tuple(200.0 * 2.0**e for e in (0.2, 0.4, 0.6, 0.8))
 # "exactly at" an edge means at the float the code computes for it (equal to the hand
 # values to 1e-13, the first test)
 EDGES = dr.band_edges()
@@ -60,7 +60,7 @@ def test_one_value_per_band_is_full_and_any_band_missing_is_not():
 def _rising(top_hz: float, step_s: float = 0.01):
     """f0 rising log-linearly at 1 octave/s from 165 Hz to ``top_hz``."""
     t = np.arange(0.0, math.log2(top_hz / 165.0) + 1e-9, step_s)
-    return t, 165.0 * 2.0 ** t
+    return t, 165.0 * 2.0**t
 
 
 def test_an_octave_error_does_not_make_a_glide_full():
@@ -94,16 +94,23 @@ def test_an_empty_glide_is_not_full():
 T = np.arange(0.0, 1.001, 0.01)  # 101 frames, 0..1 s
 
 
-@pytest.mark.parametrize(("level", "dr_value"), [
-    # exactly at f_A or f_B: in the outer band (closed) throughout, never in the inner: DR = 0
-    (F_A, 0.0), (F_B, 0.0),
-    # exactly at f_a or f_b: in both bands throughout: DR = 1
-    (F_a, 1.0), (F_b, 1.0),
-    # just inside f_a from below / f_b from above: both bands, DR = 1
-    (F_a * (1 + EPS), 1.0), (F_b * (1 - EPS), 1.0),
-    # just outside f_a (below) or f_b (above): outer band only, DR = 0
-    (F_a * (1 - EPS), 0.0), (F_b * (1 + EPS), 0.0),
-])
+@pytest.mark.parametrize(
+    ("level", "dr_value"),
+    [
+        # exactly at f_A or f_B: in the outer band (closed) throughout, never in the inner: DR = 0
+        (F_A, 0.0),
+        (F_B, 0.0),
+        # exactly at f_a or f_b: in both bands throughout: DR = 1
+        (F_a, 1.0),
+        (F_b, 1.0),
+        # just inside f_a from below / f_b from above: both bands, DR = 1
+        (F_a * (1 + EPS), 1.0),
+        (F_b * (1 - EPS), 1.0),
+        # just outside f_a (below) or f_b (above): outer band only, DR = 0
+        (F_a * (1 - EPS), 0.0),
+        (F_b * (1 + EPS), 0.0),
+    ],
+)
 def test_a_constant_f0_at_a_critical_frequency(level, dr_value):
     """Constant f0 from 0 to 1 s: the outer interval is the whole track [0, 1]."""
     r = dr.duration_ratio(T, np.full(T.size, level))
@@ -133,6 +140,7 @@ def test_crossings_are_log_linear_between_frames():
 
 
 # ---------------------------------------------------------------- ties
+
 
 def _two_segments(first_hz: float, second_hz: float):
     """Two voiced runs of 51 frames (0.5 s each), 0–0.5 s and 0.6–1.1 s, apart by an
@@ -177,6 +185,7 @@ def test_a_longer_outer_interval_wins_over_a_longer_inner_one():
 
 # ---------------------------------------------------------------- the options, each on its own
 
+
 def test_fewer_bands_and_another_gamma_move_the_bands():
     """n_bands = 5 on the default range: edges 200·2^(0.2 + 0.12 j); one value in the lower
     half of each of the five bands, 200·2^(0.23 + 0.12 j), makes a glide full for 5 bands but
@@ -186,8 +195,8 @@ def test_fewer_bands_and_another_gamma_move_the_bands():
     lower5 = 200.0 * 2.0 ** (0.23 + 0.12 * np.arange(5))
     assert dr.is_full(lower5, n_bands=5) and not dr.is_full(lower5)
     assert list(np.flatnonzero(dr.band_occupancy(lower5))) == [0, 2, 4, 6, 8]
-    gamma = 2.0 ** 0.25
-    np.testing.assert_allclose(dr.band_edges(200.0, gamma, 1), [200.0 * 2.0 ** 0.25, 400.0], rtol=1e-13)
+    gamma = 2.0**0.25
+    np.testing.assert_allclose(dr.band_edges(200.0, gamma, 1), [200.0 * 2.0**0.25, 400.0], rtol=1e-13)
     assert dr.is_full(np.array([390.0]), 200.0, gamma, 1) and not dr.is_full(np.array([390.0]), 200.0, gamma, 2)
     with pytest.raises(ValueError, match="n_bands must be >= 1, got 0"):
         dr.band_occupancy(np.array([300.0]), n_bands=0)
@@ -236,8 +245,14 @@ def test_treat_f0_drops_or_fixes_the_octave_error():
     assert dr.treat_f0(t, f_err, octave_errors="fix")[k] == pytest.approx(f[k], rel=1e-12)
 
 
-@pytest.mark.parametrize("opts", [dict(octave_errors="drop", max_gap_s=0.0), dict(octave_errors="fix"),
-                                  dict(octave_errors="drop", octave_max_frames=0, max_gap_s=0.0)])
+@pytest.mark.parametrize(
+    "opts",
+    [
+        dict(octave_errors="drop", max_gap_s=0.0),
+        dict(octave_errors="fix"),
+        dict(octave_errors="drop", octave_max_frames=0, max_gap_s=0.0),
+    ],
+)
 def test_the_batch_applies_the_octave_treatment_as_single_calls_do(opts):
     """With the error dropped and no bridging the outer interval is split at the error
     (shorter than 0.9 s); fixed, the glide is the log-linear one (DR 1/3); with
@@ -255,7 +270,7 @@ def test_the_batch_takes_gamma_and_names_a_bad_shape():
     """γ = 2^(1/4), f0 = 200·2^t (1 octave/s, 0–1.5 s): f_A, f_a, f_b, f_B lie 0.25, 0.5, 0.75,
     1 octave above 200 Hz, crossed at t = 0.25, 0.5, 0.75, 1.0 s: DR = 0.25/0.75."""
     t = np.arange(0.0, 1.5, 0.00375)
-    r = dr.duration_ratio_batch(t, (200.0 * 2.0 ** t)[None, :], gamma=2.0 ** 0.25)
+    r = dr.duration_ratio_batch(t, (200.0 * 2.0**t)[None, :], gamma=2.0**0.25)
     assert r.dr[0] == pytest.approx(1 / 3, abs=1e-9)
     assert (r.t_A[0], r.t_B[0]) == pytest.approx((0.25, 1.0), abs=1e-9)
     with pytest.raises(ValueError, match=r"two-dimensional \(glides x frames\)"):
@@ -363,9 +378,11 @@ def test_a_rising_transit_after_a_falling_one():
 def test_duration_ratio_takes_gamma_and_names_a_two_dimensional_track():
     """As the batch test: γ = 2^(1/4), f0 = 200·2^t: t_A = 0.25 s, t_B = 1 s, DR 1/3."""
     t = np.arange(0.0, 1.5, 0.00375)
-    r = dr.duration_ratio(t, 200.0 * 2.0 ** t, gamma=2.0 ** 0.25)
+    r = dr.duration_ratio(t, 200.0 * 2.0**t, gamma=2.0**0.25)
     assert (r.t_A, r.t_B) == pytest.approx((0.25, 1.0), abs=1e-9) and r.dr == pytest.approx(1 / 3, abs=1e-9)
-    with pytest.raises(ValueError, match="^f0_hz must be one-dimensional, got shape \\(2, 3\\); use duration_ratio_batch$"):
+    with pytest.raises(
+        ValueError, match="^f0_hz must be one-dimensional, got shape \\(2, 3\\); use duration_ratio_batch$"
+    ):
         dr.duration_ratio(np.arange(3.0), np.full((2, 3), 280.0))
 
 
@@ -373,23 +390,27 @@ def test_an_octave_error_at_the_second_frame_of_a_glide():
     """A rise of 1 octave/s in 10 ms frames with the second frame read an octave up: found (the
     step into it from the first frame is an octave, whatever the last frame of the glide is)."""
     t = np.arange(0.0, 1.0, 0.01)
-    f = 200.0 * 2.0 ** t
+    f = 200.0 * 2.0**t
     f[1] *= 2.0
     assert list(np.flatnonzero(dr.octave_error_frames(f))) == [1]
 
 
-@pytest.mark.parametrize(("time_s", "f0_hz", "message"), [
-    (np.arange(4.0), np.full(3, 280.0), "^time_s has 4 frames but f0_hz has 3$"),
-    (np.array([0.0, np.inf, 2.0]), np.full(3, 280.0), "^time_s must be finite$"),
-    (np.array([1.0, 0.0]), np.full(2, 280.0), "^time_s must be strictly increasing$"),
-    (np.array([0.0, 1.0, 1.0]), np.full(3, 280.0), "^time_s must be strictly increasing$"),
-])
+@pytest.mark.parametrize(
+    ("time_s", "f0_hz", "message"),
+    [
+        (np.arange(4.0), np.full(3, 280.0), "^time_s has 4 frames but f0_hz has 3$"),
+        (np.array([0.0, np.inf, 2.0]), np.full(3, 280.0), "^time_s must be finite$"),
+        (np.array([1.0, 0.0]), np.full(2, 280.0), "^time_s must be strictly increasing$"),
+        (np.array([0.0, 1.0, 1.0]), np.full(3, 280.0), "^time_s must be strictly increasing$"),
+    ],
+)
 def test_bad_time_axes_are_named(time_s, f0_hz, message):
     with pytest.raises(ValueError, match=message):
         dr.duration_ratio(time_s, f0_hz)
 
 
 # ---------------------------------------------------------------- octave errors, rule by rule
+
 
 def _flat(n: int = 30, hz: float = 280.0) -> np.ndarray:
     return np.full(n, hz)
@@ -407,7 +428,7 @@ def test_an_octave_error_is_within_the_tolerance_of_an_octave(cents_off, is_erro
 def test_the_neighbours_of_an_octave_error_must_agree():
     """Left 280 Hz, right 300 cents higher, the frame between at 560 Hz: the enclosing frames
     differ by more than the tolerance, so it is no octave error (it may be a jump)."""
-    f = np.r_[np.full(10, 280.0), 560.0, np.full(10, 280.0 * 2.0 ** 0.25)]
+    f = np.r_[np.full(10, 280.0), 560.0, np.full(10, 280.0 * 2.0**0.25)]
     assert not dr.octave_error_frames(f).any()
 
 
@@ -450,6 +471,7 @@ def test_an_octave_error_just_after_an_unvoiced_frame():
 
 # ---------------------------------------------------------------- the options' bounds
 
+
 def test_the_octave_tolerance_is_in_cents_of_1200_per_octave():
     """octave_tolerance_cents = 150: a frame 1349.95 cents above its neighbours (149.95 cents
     off the octave) is an octave error; 150.05 cents off is not."""
@@ -459,11 +481,14 @@ def test_the_octave_tolerance_is_in_cents_of_1200_per_octave():
         assert dr.octave_error_frames(f, octave_tolerance_cents=150.0).any() == found
 
 
-@pytest.mark.parametrize(("options", "message"), [
-    ({"octave_max_frames": -1}, "^octave_max_frames must be >= 0, got -1$"),
-    ({"octave_tolerance_cents": 600.0}, r"^octave_tolerance_cents must be in \[0, 600\), got 600.0$"),
-    ({"octave_tolerance_cents": -1.0}, r"^octave_tolerance_cents must be in \[0, 600\), got -1.0$"),
-])
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        ({"octave_max_frames": -1}, "^octave_max_frames must be >= 0, got -1$"),
+        ({"octave_tolerance_cents": 600.0}, r"^octave_tolerance_cents must be in \[0, 600\), got 600.0$"),
+        ({"octave_tolerance_cents": -1.0}, r"^octave_tolerance_cents must be in \[0, 600\), got -1.0$"),
+    ],
+)
 def test_option_values_out_of_range_are_named(options, message):
     with pytest.raises(ValueError, match=message):
         dr.duration_ratio(np.arange(3.0), np.full(3, 280.0), **options)
@@ -492,10 +517,13 @@ def test_zero_negative_and_infinite_f0_are_unvoiced_without_a_warning():
     assert np.isnan(treated[1:5]).all() and treated[0] == treated[5] == pytest.approx(280.0)
 
 
-@pytest.mark.parametrize(("options", "message"), [
-    ({"octave_errors": "ignore"}, "^octave_errors must be one of keep, drop, fix, got 'ignore'$"),
-    ({"max_gap_s": -0.01}, r"^max_gap_s must be >= 0 \(inf bridges every gap\), got -0.01$"),
-])
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        ({"octave_errors": "ignore"}, "^octave_errors must be one of keep, drop, fix, got 'ignore'$"),
+        ({"max_gap_s": -0.01}, r"^max_gap_s must be >= 0 \(inf bridges every gap\), got -0.01$"),
+    ],
+)
 def test_the_treatment_errors_name_the_allowed_values(options, message):
     with pytest.raises(ValueError, match=message):
         dr.duration_ratio(np.arange(3.0), np.full(3, 280.0), **options)

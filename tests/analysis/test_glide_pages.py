@@ -13,10 +13,23 @@ def _glides(per_condition=3, f1_hz=None):
     for c in CONDITIONS:
         for _ in range(per_condition):
             trial += 1
-            rows.append({"trial": trial, "vowel": c.vowel, "direction": c.direction, "speed": c.speed,
-                         "t_A": 0.5, "t_B": 1.5, "t_a": 0.9, "t_b": 1.2, "dr": 0.3, "excluded": trial == 2,
-                         "exclusion_reason": "not full" if trial == 2 else "", "qualified": True,
-                         **({"f1_hz": f1_hz[c.vowel]} if f1_hz else {})})
+            rows.append(
+                {
+                    "trial": trial,
+                    "vowel": c.vowel,
+                    "direction": c.direction,
+                    "speed": c.speed,
+                    "t_A": 0.5,
+                    "t_B": 1.5,
+                    "t_a": 0.9,
+                    "t_b": 1.2,
+                    "dr": 0.3,
+                    "excluded": trial == 2,
+                    "exclusion_reason": "not full" if trial == 2 else "",
+                    "qualified": True,
+                    **({"f1_hz": f1_hz[c.vowel]} if f1_hz else {}),
+                }
+            )
             t = np.arange(0.0, 2.0, 0.005)
             tracks.append(pd.DataFrame({"trial": trial, "time_s": t, "f0_hz": 200.0 * 2 ** (t / 1.5)}))
     return pd.DataFrame(rows), pd.concat(tracks, ignore_index=True)

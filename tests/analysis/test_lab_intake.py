@@ -38,6 +38,7 @@ def analyse(folder, config, channel=None):
 
 # --- per-subject channel --------------------------------------------------------------------------
 
+
 def _to_stereo(folder, voice_channel):
     x, fs = sf.read(folder / "session.wav")
     quiet = 1e-4 * np.random.default_rng(0).standard_normal(x.size)
@@ -47,8 +48,11 @@ def _to_stereo(folder, voice_channel):
 
 def test_a_silent_channel_beside_the_voice_names_the_voice_channel(recording, config):
     _to_stereo(recording, voice_channel=1)
-    with pytest.raises(RecordingError, match=r"the voice is on channel 1: set channel 1 for this subject \(R01\) in "
-                                             r"config/subjects.tsv, column channel"):
+    with pytest.raises(
+        RecordingError,
+        match=r"the voice is on channel 1: set channel 1 for this subject \(R01\) in "
+        r"config/subjects.tsv, column channel",
+    ):
         analyse(recording, config)
     glides = analyse(recording, config, channel=1)["glides"]
     assert glides["full"].sum() >= 6
@@ -56,8 +60,10 @@ def test_a_silent_channel_beside_the_voice_names_the_voice_channel(recording, co
 
 def test_the_subjects_sheet_channel_column(tmp_path):
     sheet = tmp_path / "subjects.tsv"
-    sheet.write_text("subject_id\tn_blocks\tseed\tsynthetic\tnotes\tchannel\n"
-                     "L01\t4\t\t\tstereo lab subject\t1\nsyn01\t5\t\tpass\t\t\n")
+    sheet.write_text(
+        "subject_id\tn_blocks\tseed\tsynthetic\tnotes\tchannel\n"
+        "L01\t4\t\t\tstereo lab subject\t1\nsyn01\t5\t\tpass\t\t\n"
+    )
     subjects = read_subjects(sheet)
     assert subject_channel(subjects, "L01", 0) == 1
     assert subject_channel(subjects, "syn01", 0) == 0  # empty: the config's recordings.channel
@@ -75,8 +81,7 @@ def test_a_stereo_lab_subject_and_mono_ones_run_together(workflow_copy, copy_rec
         folder = copy_recording(wf.root / "recordings" / name)
         if channel is not None:
             _to_stereo(folder, voice_channel=channel)
-    wf.write_subjects([{"subject_id": "L01", "n_blocks": 1, "channel": 1},
-                       {"subject_id": "M01", "n_blocks": 1}])
+    wf.write_subjects([{"subject_id": "L01", "n_blocks": 1, "channel": 1}, {"subject_id": "M01", "n_blocks": 1}])
     wf.run("results/glides/L01.csv", "results/glides/M01.csv")
     for name in ("L01", "M01"):
         glides = pd.read_csv(wf.root / f"results/glides/{name}.csv")
@@ -84,6 +89,7 @@ def test_a_stereo_lab_subject_and_mono_ones_run_together(workflow_copy, copy_rec
 
 
 # --- nothing silently dropped ---------------------------------------------------------------------
+
 
 def _two_sessions(recording):
     subject = recording.parent / "R02"
@@ -133,6 +139,7 @@ def test_a_dry_run_names_the_session_that_would_be_dropped(workflow_copy, copy_r
 
 # --- every file read is an input ------------------------------------------------------------------
 
+
 def test_a_symlinked_session_wav_is_tracked_with_its_target(tmp_path, recording, make_recording):
     store = tmp_path / "datadrive"
     store.mkdir()
@@ -179,6 +186,7 @@ def test_replacing_a_symlinks_target_reruns_the_subject(tmp_path, workflow_copy,
 
 # --- ids, config values, clipping -----------------------------------------------------------------
 
+
 def test_an_id_with_a_trailing_newline_is_refused(tmp_path, copy_recording):
     copy_recording(tmp_path / "recordings" / "P01\n")
     with pytest.raises(RecordingError, match=r"folder name 'P01\\n' is not a valid subject id"):
@@ -192,12 +200,15 @@ def test_a_session_folder_with_a_trailing_newline_is_not_a_session(tmp_path, rec
     assert [name for name, _ in session_folders(subject)] == ["ses-1"]
 
 
-@pytest.mark.parametrize("section, key, value, message", [
-    ("window", "margin_after_s", 6, r"margin_before_s \+ margin_after_s \(6 s\) must be shorter than the 5 s"),
-    ("window", "margin_before_s", 10, r"margin_before_s \+ margin_after_s \(10.25 s\) must be shorter"),
-    ("dr", "n_bands", 1000, r"analysis.dr.n_bands \(1000\): bands of 0.72 cents are narrower .* at most 720"),
-    ("dr", "gamma", 1.0001, r"analysis.dr.gamma \(1.0001\) puts f_A only 0.2 cents above f_low"),
-])
+@pytest.mark.parametrize(
+    "section, key, value, message",
+    [
+        ("window", "margin_after_s", 6, r"margin_before_s \+ margin_after_s \(6 s\) must be shorter than the 5 s"),
+        ("window", "margin_before_s", 10, r"margin_before_s \+ margin_after_s \(10.25 s\) must be shorter"),
+        ("dr", "n_bands", 1000, r"analysis.dr.n_bands \(1000\): bands of 0.72 cents are narrower .* at most 720"),
+        ("dr", "gamma", 1.0001, r"analysis.dr.gamma \(1.0001\) puts f_A only 0.2 cents above f_low"),
+    ],
+)
 def test_config_values_that_fail_every_subject_are_refused_naming_the_key(config, section, key, value, message):
     bad = copy.deepcopy(config)
     bad["analysis"][section][key] = value
@@ -221,16 +232,20 @@ def test_an_unclipped_subject_is_not_flagged(recording, config):
 
 # --- locks after kill -9 --------------------------------------------------------------------------
 
-@pytest.mark.parametrize("argv, kind", [
-    (["/usr/bin/python3", "/usr/local/bin/snakemake", "--cores", "2"], "run"),
-    (["snakemake", "-n"], "run"),
-    (["python3", "-m", "snakemake", "--cores", "2"], "run"),
-    (["python3", "-u", "-m", "snakemake", "--mode", "subprocess", "--cores", "1"], "job"),
-    (["python", "/w/.snakemake/scripts/tmpab12.analyse_subject.py"], "job"),
-    (["tail", "-f", ".snakemake/log/2026-01-01T000000.snakemake.log"], ""),
-    (["vim", "snakemake_notes.txt"], ""),
-    (["python3", "tools/check_snakemake.py"], ""),
-])
+
+@pytest.mark.parametrize(
+    "argv, kind",
+    [
+        (["/usr/bin/python3", "/usr/local/bin/snakemake", "--cores", "2"], "run"),
+        (["snakemake", "-n"], "run"),
+        (["python3", "-m", "snakemake", "--cores", "2"], "run"),
+        (["python3", "-u", "-m", "snakemake", "--mode", "subprocess", "--cores", "1"], "job"),
+        (["python", "/w/.snakemake/scripts/tmpab12.analyse_subject.py"], "job"),
+        (["tail", "-f", ".snakemake/log/2026-01-01T000000.snakemake.log"], ""),
+        (["vim", "snakemake_notes.txt"], ""),
+        (["python3", "tools/check_snakemake.py"], ""),
+    ],
+)
 def test_which_processes_are_snakemake_runs_or_jobs(argv, kind):
     assert process_kind(argv) == kind
 

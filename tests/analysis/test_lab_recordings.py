@@ -35,13 +35,21 @@ def lab(tmp_path_factory, config):
     write_subject(clean, make_trial_list(BLOCKS, SEED), "pass", SEED, config)
     x, fs = sf.read(clean / "session.wav")
     base = analyse(clean, config)
-    return {"root": root, "clean": clean, "x": x, "fs": fs, "base": base, "cases": lab_cases(x, fs, SEED),
-            "results": {}}
+    return {
+        "root": root,
+        "clean": clean,
+        "x": x,
+        "fs": fs,
+        "base": base,
+        "cases": lab_cases(x, fs, SEED),
+        "results": {},
+    }
 
 
 def analyse(folder, config, recordings_cfg=None):
-    return analyse_subject("S", folder, "real", recordings_cfg or config["recordings"], config["stimuli"],
-                           config["analysis"])
+    return analyse_subject(
+        "S", folder, "real", recordings_cfg or config["recordings"], config["stimuli"], config["analysis"]
+    )
 
 
 def contaminated(lab, name, y=None):
@@ -79,11 +87,14 @@ def test_a_floor_20_db_under_the_voice_no_longer_rejects_the_subject(lab, config
     assert (out["diagnostics"]["schedule_flag"] != "").mean() <= 0.05
 
 
-@pytest.mark.xfail(strict=True, reason="negative finding (docs/recordings.md, 'The 20 dB floor'): no voiced frame "
-                   "is lost and no octave error made; the quiet trials' f0 scatters by a median 8-12 cents frame "
-                   "to frame and moves the crossings of f_A, f_a, f_b, f_B; DR within 0.02 on 69.8 % (20 dB SNR) "
-                   "and 59.4 % (-40 dBFS floor) of 96 full glides; spectral subtraction and a 1200 Hz low-pass "
-                   "(perf/lab_recordings.py --denoise) reach 95.8 % and 93.8 % at best, not 95 % on both")
+@pytest.mark.xfail(
+    strict=True,
+    reason="negative finding (docs/recordings.md, 'The 20 dB floor'): no voiced frame "
+    "is lost and no octave error made; the quiet trials' f0 scatters by a median 8-12 cents frame "
+    "to frame and moves the crossings of f_A, f_a, f_b, f_B; DR within 0.02 on 69.8 % (20 dB SNR) "
+    "and 59.4 % (-40 dBFS floor) of 96 full glides; spectral subtraction and a 1200 Hz low-pass "
+    "(perf/lab_recordings.py --denoise) reach 95.8 % and 93.8 % at best, not 95 % on both",
+)
 @pytest.mark.parametrize("name", ["snr_20db", "floor_-40dbfs"])
 def test_a_floor_20_db_under_the_voice_keeps_the_drs(lab, config, name):
     share, _ = dr_agreement(lab["base"]["glides"], result(lab, config, name)["glides"])
@@ -132,8 +143,11 @@ def test_an_offset_on_a_dc_recording_is_diagnosed_as_an_offset_with_the_dc_measu
     trials = pd.read_csv(folder / "trials.csv")
     trials["glide_onset_s"] += 1.0
     trials.to_csv(folder / "trials.csv", index=False)
-    with pytest.raises(RecordingError, match=r"Likely cause: an offset .* shift every glide_onset_s by about "
-                                             r"-\d\.\d\d s.*Measured: .*DC \+0\.0100") as err:
+    with pytest.raises(
+        RecordingError,
+        match=r"Likely cause: an offset .* shift every glide_onset_s by about "
+        r"-\d\.\d\d s.*Measured: .*DC \+0\.0100",
+    ) as err:
         analyse(folder, config)
     assert "noise floor --" not in str(err.value)
 
@@ -142,13 +156,23 @@ def test_a_voice_barely_over_its_floor_is_diagnosed_as_the_noise_floor(config):
     """The check's message names the floor (not an offset) when the voice's peaks stand less than
     level_db over the measured floor and the onsets scatter."""
     trials = pd.DataFrame({"trial": [1, 2, 3, 4], "schedule": "trials.csv"})
-    flags = pd.DataFrame({"trial": [1, 2, 3, 4], "judged": True, "schedule_flag": ["onset"] * 3 + [""],
-                          "voice_onset_s": [0.9, 1.6, 2.4, 0.1]})
+    flags = pd.DataFrame(
+        {
+            "trial": [1, 2, 3, 4],
+            "judged": True,
+            "schedule_flag": ["onset"] * 3 + [""],
+            "voice_onset_s": [0.9, 1.6, 2.4, 0.1],
+        }
+    )
     audio = pd.DataFrame({"trial": [1, 2, 3, 4], "file": "s.wav", "voice_peak_dbfs": [-30.0, -28.0, -31.0, -29.0]})
-    audio.attrs["recording"] = {"s.wav": {"noise_floor_dbfs": -42.0, "dc": 0.0, "hum_dbfs": -70.0,
-                                          "hum_hz": 50.0, "conditioned": False}}
-    with pytest.raises(RecordingError, match=r"Likely cause: the noise floor -- .* median 12 dB over .*"
-                                             r"Measured: s\.wav: noise floor -42\.0 dBFS"):
+    audio.attrs["recording"] = {
+        "s.wav": {"noise_floor_dbfs": -42.0, "dc": 0.0, "hum_dbfs": -70.0, "hum_hz": 50.0, "conditioned": False}
+    }
+    with pytest.raises(
+        RecordingError,
+        match=r"Likely cause: the noise floor -- .* median 12 dB over .*"
+        r"Measured: s\.wav: noise floor -42\.0 dBFS",
+    ):
         check_subject_schedule("S", trials, flags, config["analysis"]["schedule_check"], audio)
 
 

@@ -24,8 +24,9 @@ def recording(tmp_path, copy_recording):
 
 
 def load(folder, config, **recordings):
-    return load_recording(folder.name, folder, {**config["recordings"], **recordings}, config["stimuli"],
-                          config["analysis"]["window"])
+    return load_recording(
+        folder.name, folder, {**config["recordings"], **recordings}, config["stimuli"], config["analysis"]["window"]
+    )
 
 
 def test_valid_recording_windows(recording, config):
@@ -66,11 +67,17 @@ def rewrite_trials(folder, edit):
     [
         (lambda t: t.pop("glide_onset_s"), r"trials.csv: missing column\(s\) glide_onset_s"),
         (lambda t: t.insert(0, "take", "1"), r"trials.csv: unknown column\(s\) take"),
-        (lambda t: t.loc.__setitem__((2, "vowel"), "u"), r"trials.csv, row 3 \(line 4\): unknown vowel 'u'; use one of a, i"),
+        (
+            lambda t: t.loc.__setitem__((2, "vowel"), "u"),
+            r"trials.csv, row 3 \(line 4\): unknown vowel 'u'; use one of a, i",
+        ),
         (lambda t: t.loc.__setitem__((1, "speed"), "medium"), r"row 2 .*unknown speed 'medium'"),
         (lambda t: t.loc.__setitem__((4, "trial"), "1"), r"row 5 .*duplicate trial number 1 \(also in row 1\)"),
         (lambda t: t.loc.__setitem__((0, "glide_onset_s"), "soon"), r"row 1 .*glide_onset_s must be a number"),
-        (lambda t: t.loc.__setitem__((7, "glide_onset_s"), "1000"), r"row 8 \(trial 8\): the glide window .* runs past the end"),
+        (
+            lambda t: t.loc.__setitem__((7, "glide_onset_s"), "1000"),
+            r"row 8 \(trial 8\): the glide window .* runs past the end",
+        ),
     ],
 )
 def test_malformed_trials_csv(recording, config, edit, message):

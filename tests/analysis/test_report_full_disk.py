@@ -63,8 +63,9 @@ def plain(tmp_path_factory):
 def workflow(tmp_path: Path, atomic: bool) -> Path:
     folder = tmp_path / ("atomic" if atomic else "plain")
     (folder / "results").mkdir(parents=True)
-    (folder / "Snakefile").write_text(textwrap.dedent(SNAKEFILE.format(src=str(ROOT / "src"), atomic=atomic,
-                                                                       n=BIG_BYTES * 3 // 4)))
+    (folder / "Snakefile").write_text(
+        textwrap.dedent(SNAKEFILE.format(src=str(ROOT / "src"), atomic=atomic, n=BIG_BYTES * 3 // 4))
+    )
     run(folder, ["--cores", "1"])
     return folder
 
@@ -75,8 +76,15 @@ def run(folder: Path, args: list[str], max_file_bytes: int | None = None) -> sub
             resource.setrlimit(resource.RLIMIT_FSIZE, (max_file_bytes, max_file_bytes))
 
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=folder, env=env, capture_output=True,
-                          text=True, preexec_fn=limit, timeout=300)
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", *args],
+        cwd=folder,
+        env=env,
+        capture_output=True,
+        text=True,
+        preexec_fn=limit,
+        timeout=300,
+    )
     if max_file_bytes is None:
         assert proc.returncode == 0, proc.stderr[-3000:]
     return proc

@@ -33,8 +33,9 @@ def two_sessions(tmp_path, make_recording):
 
 def test_two_sessions_are_one_subject_with_a_session_column(two_sessions, config, copy_recording, tmp_path):
     assert discover_subjects(two_sessions.parent) == ["R03"]
-    assert recording_inputs(two_sessions) == [str(two_sessions / s / f) for s in ("ses-1", "ses-2")
-                                              for f in ("trials.csv", "session.wav")]
+    assert recording_inputs(two_sessions) == [
+        str(two_sessions / s / f) for s in ("ses-1", "ses-2") for f in ("trials.csv", "session.wav")
+    ]
     out = analyse(two_sessions, config)
     g = out["glides"]
     assert g["trial"].tolist() == list(range(1, 9))
@@ -52,8 +53,11 @@ def test_a_trial_number_in_two_sessions_is_an_error(two_sessions, config):
     t2 = pd.read_csv(two_sessions / "ses-2" / "trials.csv")
     t2["trial"] -= 4
     t2.to_csv(two_sessions / "ses-2" / "trials.csv", index=False)
-    with pytest.raises(RecordingError, match=r"trial 1 is in .*ses-1/trials.csv \(row 1\) and in .*ses-2/trials.csv "
-                                             r"\(row 1\); number the trials of a subject once"):
+    with pytest.raises(
+        RecordingError,
+        match=r"trial 1 is in .*ses-1/trials.csv \(row 1\) and in .*ses-2/trials.csv "
+        r"\(row 1\); number the trials of a subject once",
+    ):
         analyse(two_sessions, config)
 
 
@@ -64,9 +68,28 @@ def test_sessions_beside_a_trials_csv_is_an_error(two_sessions, config):
 
 
 def _glides():
-    rows = [{"subject": s, "session": "", "trial": t, "vowel": "a", "direction": "rise", "speed": "fast",
-             "full": True, "excluded": False, "exclusion_reason": "", "qualified": True, "included": True,
-             "t_A": 0.1, "t_B": 1.0, "t_a": 0.4, "t_b": 0.7, "dr": 1 / 3} for s in ("P01", "P02") for t in (1, 2, 3)]
+    rows = [
+        {
+            "subject": s,
+            "session": "",
+            "trial": t,
+            "vowel": "a",
+            "direction": "rise",
+            "speed": "fast",
+            "full": True,
+            "excluded": False,
+            "exclusion_reason": "",
+            "qualified": True,
+            "included": True,
+            "t_A": 0.1,
+            "t_B": 1.0,
+            "t_a": 0.4,
+            "t_b": 0.7,
+            "dr": 1 / 3,
+        }
+        for s in ("P01", "P02")
+        for t in (1, 2, 3)
+    ]
     return pd.DataFrame(rows)
 
 

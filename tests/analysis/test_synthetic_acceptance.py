@@ -44,8 +44,15 @@ def test_f0_and_dr_accuracy_against_truth(cohort, config):
         truth = pd.read_csv(cohort.root / f"results/synthetic/recordings/{subject}/truth.csv")
         f0 = pd.read_csv(cohort.root / f"results/f0/{subject}.csv")
         errors.append(f0_errors(f0, truth)["rel_error"])
-        drs.append(dr_errors(glides[glides["subject"] == subject], truth, config["stimuli"]["glide"]["f_low_hz"],
-                             dcfg["gamma"], dcfg["treatment"]))
+        drs.append(
+            dr_errors(
+                glides[glides["subject"] == subject],
+                truth,
+                config["stimuli"]["glide"]["f_low_hz"],
+                dcfg["gamma"],
+                dcfg["treatment"],
+            )
+        )
     errors = pd.concat(errors)
     assert len(errors) > 20_000
     assert errors.median() < 0.01
@@ -57,8 +64,13 @@ def test_f0_and_dr_accuracy_against_truth(cohort, config):
 
 def test_disqualified_subjects_are_found(cohort):
     subjects = pd.read_csv(cohort.root / "results/subjects.csv").set_index("subject")
-    assert subjects["qualified"].to_dict() == {"syn01": True, "syn02": True, "syn09": False, "syn10": False,
-                                               "syn11": False}
+    assert subjects["qualified"].to_dict() == {
+        "syn01": True,
+        "syn02": True,
+        "syn09": False,
+        "syn10": False,
+        "syn11": False,
+    }
     for subject, pattern in (("syn09", "octave"), ("syn10", "static"), ("syn11", "narrow")):
         assert subjects.loc[subject, "reason"].startswith(f"disqualified ({pattern})")
     glides = pd.read_csv(cohort.root / "results/glides/all.csv")

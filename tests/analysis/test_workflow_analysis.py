@@ -14,8 +14,11 @@ REAL_ONLY = [{"subject_id": "P01", "n_blocks": 1, "notes": "real, not recorded y
 
 
 def tree_hashes(root: Path) -> dict[str, str]:
-    return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(root.rglob("*")) if p.is_file()}
+    return {
+        str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted(root.rglob("*"))
+        if p.is_file()
+    }
 
 
 def test_new_subject_folder_is_analysed_alone_and_recordings_are_untouched(workflow_copy, copy_recording):
@@ -26,8 +29,13 @@ def test_new_subject_folder_is_analysed_alone_and_recordings_are_untouched(workf
     wf.run("stage_analysis")
     glides = pd.read_csv(wf.root / "results/glides/all.csv")
     assert glides["subject"].tolist() == ["R01"] * 8
-    for out in ("results/f0/R01.csv", "results/textgrids/R01.TextGrid", "results/figures/glides/R01.png",
-                "results/subjects.csv", "results/glides/summary.csv"):
+    for out in (
+        "results/f0/R01.csv",
+        "results/textgrids/R01.TextGrid",
+        "results/figures/glides/R01.png",
+        "results/subjects.csv",
+        "results/glides/summary.csv",
+    ):
         assert (wf.root / out).is_file(), out
     r01_mtime = (wf.root / "results/glides/R01.csv").stat().st_mtime_ns
 
@@ -36,8 +44,14 @@ def test_new_subject_folder_is_analysed_alone_and_recordings_are_untouched(workf
     before.update({k.replace("R01", "R02", 1): v for k, v in before.items()})
     planned = wf.planned_jobs("stage_analysis")
     # her F1 (the glide pages, all.csv and the TextGrid carry it) and the join to all.csv follow
-    assert planned == {"analyse_subject": 1, "formants_subject": 1, "glide_figure": 1, "analysis_aggregate": 1,
-                       "formants_locking": 1, "stage_analysis": 1}
+    assert planned == {
+        "analyse_subject": 1,
+        "formants_subject": 1,
+        "glide_figure": 1,
+        "analysis_aggregate": 1,
+        "formants_locking": 1,
+        "stage_analysis": 1,
+    }
     wf.run("stage_analysis")
     glides = pd.read_csv(wf.root / "results/glides/all.csv")
     assert glides.groupby("subject").size().to_dict() == {"R01": 8, "R02": 8}
@@ -75,6 +89,7 @@ def test_malformed_trials_csv_stops_with_a_clear_message(workflow_copy, copy_rec
     proc = wf.run("results/glides/all.csv", check=False)
     assert proc.returncode != 0
     assert "recordings/R08/trials.csv, row 4 (line 5): unknown vowel 'o'; use one of a, i" in proc.stdout + proc.stderr
+
 
 def test_real_folder_with_a_synthetic_subjects_id_is_an_error(workflow_copy, copy_recording):
     wf = workflow_copy

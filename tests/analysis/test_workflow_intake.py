@@ -19,8 +19,6 @@ import pytest
 import soundfile as sf
 import yaml
 
-from modallock.design import CONDITIONS
-
 from .conftest import write_recording
 
 pytestmark = pytest.mark.workflow
@@ -29,13 +27,15 @@ REAL_ONLY = [{"subject_id": "P01", "n_blocks": 1, "notes": "real, not recorded y
 
 
 def digest(root: Path, folders=("results",)) -> dict[str, str]:
-    return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for f in folders for p in sorted((root / f).rglob("*"))
-            if p.is_file() and p.suffix not in (".png", ".svg") and p.name != "provenance.json"}
+    return {
+        str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for f in folders
+        for p in sorted((root / f).rglob("*"))
+        if p.is_file() and p.suffix not in (".png", ".svg") and p.name != "provenance.json"
+    }
 
 
-def test_replaced_recording_with_an_older_time_stamp_is_analysed_again(workflow_copy, copy_recording, config,
-                                                                       tmp_path):
+def test_replaced_recording_with_an_older_time_stamp_is_analysed_again(workflow_copy, copy_recording, config, tmp_path):
     wf = workflow_copy
     wf.write_subjects(REAL_ONLY)
     folder = copy_recording(wf.root / "recordings" / "NEW1")
@@ -99,12 +99,13 @@ def test_one_bad_subject_never_stops_the_others(workflow_copy, copy_recording):
     assert not (wf.root / "results/glides/BAD1.csv").exists()
 
 
-def _kill_during(wf: "object", target: str, log: Path, ready: str, *args: str, delay_s: float = 0.3) -> None:
+def _kill_during(wf: object, target: str, log: Path, ready: str, *args: str, delay_s: float = 0.3) -> None:
     """Start ``snakemake --cores 1 target``, kill -9 its whole process group ``delay_s``
     after ``log`` holds ``ready`` (the job is working), and wait for it to die."""
     cmd = [sys.executable, "-m", "snakemake", "--cores", "1", target, *args]
-    proc = subprocess.Popen(cmd, cwd=wf.root, env=wf.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
+    proc = subprocess.Popen(
+        cmd, cwd=wf.root, env=wf.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
     try:
         deadline = time.monotonic() + 600
         while time.monotonic() < deadline:
@@ -137,8 +138,9 @@ def test_kill_9_during_an_analysis_job_recovers_to_identical_outputs(workflow_co
 TINY_SIM = {
     "simulator": {"calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2}, "settle_s": 0.2},
 }
-TINY_GLIDES = {"short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 12.0,
-                              "feedback": True}}
+TINY_GLIDES = {
+    "short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 12.0, "feedback": True}
+}
 
 
 def test_kill_9_during_a_simulator_job_recovers_to_identical_outputs(workflow_copy):
@@ -201,10 +203,14 @@ def test_folders_not_analysed_are_named_in_the_dry_run(workflow_copy, copy_recor
 @pytest.mark.parametrize(
     "edit, message",
     [
-        (lambda t: t.replace("    pitch_floor_hz: 200.0\n", "    pitch_floor_hz: 500.0\n", 1),
-         "analysis.pitch.pitch_floor_hz (500) must be below analysis.pitch.pitch_ceiling_hz (400)"),
-        (lambda t: t.replace("    margin_after_s: 0.25\n", "    margin_after_s: 0.25\n    margin_after_s: 0.5\n"),
-         "key 'margin_after_s' is written twice"),
+        (
+            lambda t: t.replace("    pitch_floor_hz: 200.0\n", "    pitch_floor_hz: 500.0\n", 1),
+            "analysis.pitch.pitch_floor_hz (500) must be below analysis.pitch.pitch_ceiling_hz (400)",
+        ),
+        (
+            lambda t: t.replace("    margin_after_s: 0.25\n", "    margin_after_s: 0.25\n    margin_after_s: 0.5\n"),
+            "key 'margin_after_s' is written twice",
+        ),
         (lambda t: t.replace("  gamma: 1.148698354997035\n", "  gamma: 1.9\n", 1), "analysis.dr.gamma (1.9)"),
     ],
     ids=["floor_above_ceiling", "key_twice", "gamma"],

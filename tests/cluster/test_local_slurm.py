@@ -25,7 +25,6 @@ import sys
 from pathlib import Path
 
 import pytest
-import yaml
 
 from modallock.reproduce import comparable_bytes, differing_outputs, output_files
 
@@ -132,15 +131,28 @@ def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, loc
     assert jobs.get("rule_simulate_glide") == len(sim["glides"]) * n_sources, jobs
     assert jobs.get("rule_simulate_predicted") == len(sim["predicted_vowels"]) * n_sources, jobs
     # the short rules ran in the main process
-    for local_rule in ("analysis_aggregate", "stats_table1", "provenance", "session_playback", "stimuli_figures",
-                       "trial_list", "stimuli", "simulation_calibrate", "simulation_physics"):
+    for local_rule in (
+        "analysis_aggregate",
+        "stats_table1",
+        "provenance",
+        "session_playback",
+        "stimuli_figures",
+        "trial_list",
+        "stimuli",
+        "simulation_calibrate",
+        "simulation_physics",
+    ):
         assert f"rule_{local_rule}" not in jobs, jobs
     # Slurm's accounting saw the jobs, charged to the profile's account, all completed
     sacct = subprocess.run(
         ["sacct", "-X", "-n", "-P", "--starttime", "now-1hour", "--format=JobName,Account,State"],
-        capture_output=True, text=True, check=True,
+        capture_output=True,
+        text=True,
+        check=True,
     ).stdout
-    run_id = next(line.split("SLURM run ID: ")[1].split()[0] for line in proc.stderr.splitlines() if "SLURM run ID: " in line)
+    run_id = next(
+        line.split("SLURM run ID: ")[1].split()[0] for line in proc.stderr.splitlines() if "SLURM run ID: " in line
+    )
     ours = [line.split("|") for line in sacct.splitlines() if line.startswith(run_id)]
     assert len(ours) == sum(jobs.values()), (ours, jobs)
     assert {(account, state) for _, account, state in ours} == {(ACCOUNT, "COMPLETED")}
@@ -158,14 +170,17 @@ def test_without_accounting_the_squeue_status_command_finishes(tmp_path, local_r
     try:
         config = subprocess.run(["scontrol", "show", "config"], capture_output=True, text=True, check=True).stdout
         assert "accounting_storage/none" in config
-        proc = run_snakemake(wf, "--workflow-profile", "profiles/slurm", "--slurm-status-command", "squeue",
-                             "stage_synthetic")
+        proc = run_snakemake(
+            wf, "--workflow-profile", "profiles/slurm", "--slurm-status-command", "squeue", "stage_synthetic"
+        )
     finally:
         setup_cluster("slurmdbd")
     assert_ok(proc, "the run under profiles/slurm without accounting (squeue)")
     made = output_files(wf.root / "results")
     assert "synthetic/recordings/v2/session.wav" in made and len(made) == 10
-    differing = [f for f in made if comparable_bytes(wf.root / "results" / f) != comparable_bytes(local_run.root / "results" / f)]
+    differing = [
+        f for f in made if comparable_bytes(wf.root / "results" / f) != comparable_bytes(local_run.root / "results" / f)
+    ]
     assert differing == []
     # one job per synthetic subject: its session (the trial lists are local; P01's is not needed)
     assert slurm_jobs(wf) == {"group_subject_synthesize_subject": 2}

@@ -41,9 +41,13 @@ def model_rows(rng, n_glides, frames_per_glide, noise_db, f0_range=(207.0, 400.0
         k = np.arange(1, int(max_hz // f0.min()) + 1)
         f = np.outer(f0, k)
         lk = np.log(k)
-        level = (rng.normal(-20, 3, (frames_per_glide, 1)) + sum(c * lk**(d + 1) for d, c in enumerate(source))
-                 + resonance_db(f.ravel(), TRUE[0::2], TRUE[1::2]).reshape(f.shape) + 0.8 * (f / 1000) ** 2
-                 + rng.normal(0, noise_db, f.shape))
+        level = (
+            rng.normal(-20, 3, (frames_per_glide, 1))
+            + sum(c * lk ** (d + 1) for d, c in enumerate(source))
+            + resonance_db(f.ravel(), TRUE[0::2], TRUE[1::2]).reshape(f.shape)
+            + 0.8 * (f / 1000) ** 2
+            + rng.normal(0, noise_db, f.shape)
+        )
         levels.append(level)
         f0s.append(f0)
         usable.append(f <= max_hz)
@@ -81,8 +85,9 @@ def test_bootstrap_interval_covers_the_truth_at_its_level():
     hits, widths = 0, []
     for _ in range(60):
         glide = _blocks_of(model_rows(rng, 1, 60, 2.0))
-        fit = fit_envelope(glide, [np.r_[TRUE[0], pooled.bandwidths_hz[0], TRUE[2:]]], BOUNDS, 3, free=free,
-                           fixed_beta=pooled.beta)
+        fit = fit_envelope(
+            glide, [np.r_[TRUE[0], pooled.bandwidths_hz[0], TRUE[2:]]], BOUNDS, 3, free=free, fixed_beta=pooled.beta
+        )
         lo, hi = bootstrap_f1(glide, fit, 3, free, 200, 0.95, rng)
         hits += lo <= TRUE[0] <= hi
         widths.append(hi - lo)
@@ -106,10 +111,13 @@ def test_the_joint_bootstrap_carries_the_pooled_fits_error_into_a_glides_interva
     hits = {"conditional": 0, "joint": 0}
     for _ in range(80):
         glides = [model_rows(rng, 1, 60, 2.0) for _ in range(4)]
-        pool = Rows(np.concatenate([g.frame + 1000 * i for i, g in enumerate(glides)]),
-                    np.concatenate([np.full(g.k.size, i) for i, g in enumerate(glides)]),
-                    np.concatenate([g.k for g in glides]), np.concatenate([g.f_hz for g in glides]),
-                    np.concatenate([g.level_db for g in glides]))
+        pool = Rows(
+            np.concatenate([g.frame + 1000 * i for i, g in enumerate(glides)]),
+            np.concatenate([np.full(g.k.size, i) for i, g in enumerate(glides)]),
+            np.concatenate([g.k for g in glides]),
+            np.concatenate([g.f_hz for g in glides]),
+            np.concatenate([g.level_db for g in glides]),
+        )
         pool = pool.subset(np.ones(pool.k.size, bool))
         pooled = fit_envelope(pool, [TRUE], BOUNDS, 3)
         pooled_steps = bootstrap_steps(pool, pooled, 3, np.ones(6, bool), 200, rng)
@@ -125,8 +133,9 @@ def test_the_joint_bootstrap_carries_the_pooled_fits_error_into_a_glides_interva
 
 
 def test_source_basis_has_the_degree_and_the_skirt():
-    rows = Rows(np.array([0, 0, 1]), np.array([0, 0, 0]), np.array([1, 2, 3]), np.array([300.0, 600.0, 900.0]),
-                np.zeros(3))
+    rows = Rows(
+        np.array([0, 0, 1]), np.array([0, 0, 0]), np.array([1, 2, 3]), np.array([300.0, 600.0, 900.0]), np.zeros(3)
+    )
     b = source_basis(rows, 2)
     assert b.shape == (3, 3)
     assert b[1, 0] == pytest.approx(np.log(2)) and b[2, 2] == pytest.approx(0.81)

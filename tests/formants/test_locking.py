@@ -68,10 +68,20 @@ def test_statistics_run_the_drs_code_on_the_lock_duration():
     rows = []
     for s in range(4):
         for trial, (vowel, direction, speed) in enumerate(
-                [(v, d, sp) for v in "ai" for d in ("rise", "fall") for sp in ("fast", "slow")] * 3):
+            [(v, d, sp) for v in "ai" for d in ("rise", "fall") for sp in ("fast", "slow")] * 3
+        ):
             lock = 0.15 + 0.1 * (vowel == "i") + rng.normal(0, 0.02) + 0.01 * s
-            rows.append({"subject": f"s{s}", "trial": trial, "vowel": vowel, "direction": direction, "speed": speed,
-                         "included": True, "lock_at_f1_i_s": lock})
+            rows.append(
+                {
+                    "subject": f"s{s}",
+                    "trial": trial,
+                    "vowel": vowel,
+                    "direction": direction,
+                    "speed": speed,
+                    "included": True,
+                    "lock_at_f1_i_s": lock,
+                }
+            )
     table = pd.DataFrame(rows).reindex(columns=list(LOCK_COLUMNS))
     table1, lme, note = locking_statistics(table, ["bfgs", "powell", "nm"], 1e-6)
     assert note == ""
@@ -81,8 +91,18 @@ def test_statistics_run_the_drs_code_on_the_lock_duration():
 
 
 def test_one_subject_gives_table1_but_no_mixed_model():
-    rows = [{"subject": "s0", "trial": t, "vowel": v, "direction": "rise", "speed": "fast", "included": True,
-             "lock_at_f1_i_s": 0.1 + 0.01 * t} for t, v in enumerate("aiai")]
+    rows = [
+        {
+            "subject": "s0",
+            "trial": t,
+            "vowel": v,
+            "direction": "rise",
+            "speed": "fast",
+            "included": True,
+            "lock_at_f1_i_s": 0.1 + 0.01 * t,
+        }
+        for t, v in enumerate("aiai")
+    ]
     table1, lme, note = locking_statistics(pd.DataFrame(rows).reindex(columns=list(LOCK_COLUMNS)), ["bfgs"], 1e-6)
     assert lme.empty and "needs 2 subjects" in note
     assert table1.set_index("condition")["n"].sum() == 8  # the 4 glides in their cells and the 2 vowel rows
@@ -112,8 +132,14 @@ def locked_f0(t, follower, f1_hz, hold_s):
 
 
 def test_subject_measures_join_the_drs_table_without_changing_it(config):
-    trials = pd.DataFrame({"trial": [1, 2, 3, 4], "vowel": ["i", "a", "i", "a"], "direction": ["rise", "rise",
-                           "fall", "fall"], "speed": ["slow", "fast", "fast", "slow"]})
+    trials = pd.DataFrame(
+        {
+            "trial": [1, 2, 3, 4],
+            "vowel": ["i", "a", "i", "a"],
+            "direction": ["rise", "rise", "fall", "fall"],
+            "speed": ["slow", "fast", "fast", "slow"],
+        }
+    )
     f0 = _subject_f0(trials, config["stimuli"], 320.0, 0.4)
     f1 = {("s1", "i"): 320.0, ("s1", "a"): 800.0}
     locks = subject_locking("s1", trials, f0[f0["trial"] != 4], f1, config["stimuli"], config["formants"]["locking"])
@@ -126,10 +152,17 @@ def test_subject_measures_join_the_drs_table_without_changing_it(config):
     assert np.isnan(i.loc[2, "lock_at_f1_s"])  # F1 of [a] above the glides: no own measure
     assert i.loc[2, "lock_at_f1_i_s"] < 0.2  # the follower passes the F1 of [i] at the reference's pace
     assert i.loc[4, ["t_f1_cross_s", "lock_at_f1_i_s"]].isna().all()  # no f0 frames: empty, not a failure
-    dr = pd.DataFrame({"subject": ["s1"] * 4 + ["s2"], "trial": [4, 3, 2, 1, 1], "vowel": ["a", "i", "a", "i", "i"],
-                       "direction": ["fall", "fall", "rise", "rise", "rise"],
-                       "speed": ["slow", "fast", "fast", "slow", "slow"], "included": [True, False, True, True, True],
-                       "dr": [0.3, 0.4, 0.5, 0.6, 0.7]})
+    dr = pd.DataFrame(
+        {
+            "subject": ["s1"] * 4 + ["s2"],
+            "trial": [4, 3, 2, 1, 1],
+            "vowel": ["a", "i", "a", "i", "i"],
+            "direction": ["fall", "fall", "rise", "rise", "rise"],
+            "speed": ["slow", "fast", "fast", "slow", "slow"],
+            "included": [True, False, True, True, True],
+            "dr": [0.3, 0.4, 0.5, 0.6, 0.7],
+        }
+    )
     glides, table = join_glides(dr, [locks])
     pd.testing.assert_frame_equal(glides[list(dr.columns)], dr)
     assert list(glides.columns) == list(dr.columns) + list(GLIDE_F1_COLUMNS)
@@ -144,8 +177,16 @@ def test_the_f1_tier_opens_in_praat(tmp_path):
     from modallock.analysis.textgrid import textgrid_text, with_point_tier
 
     base = textgrid_text({"glide": [(1.0, 3.0, "fast-rise-i #1")]}, 10.0)
-    text = with_point_tier(base, "F1", [(2.5, "#1 f0 crosses F1 (320 Hz)"), (1.8, "#1 reference crosses F1 (320 Hz)"),
-                                        (12.0, "outside the grid"), (np.nan, "no crossing")])
+    text = with_point_tier(
+        base,
+        "F1",
+        [
+            (2.5, "#1 f0 crosses F1 (320 Hz)"),
+            (1.8, "#1 reference crosses F1 (320 Hz)"),
+            (12.0, "outside the grid"),
+            (np.nan, "no crossing"),
+        ],
+    )
     path = tmp_path / "s.TextGrid"
     path.write_text(text)
     grid = parselmouth.read(str(path))

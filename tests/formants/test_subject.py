@@ -34,8 +34,9 @@ def recorded(tmp_path_factory, config):
         i0 = int(round(row.glide_onset_s * fs))
         i1 = int(round((row.glide_onset_s + spec.total_s + config["analysis"]["window"]["margin_after_s"]) * fs))
         t, f0 = pitch_track(x[i0:i1], fs, i0 / fs, config["analysis"]["pitch"])
-        parts.append(pd.DataFrame({"trial": row.trial, "time_s": t - row.glide_onset_s, "f0_hz": f0,
-                                   "voiced": np.isfinite(f0)}))
+        parts.append(
+            pd.DataFrame({"trial": row.trial, "time_s": t - row.glide_onset_s, "f0_hz": f0, "voiced": np.isfinite(f0)})
+        )
     f0_csv = folder.parent / "syn98_f0.csv"
     pd.concat(parts).to_csv(f0_csv, index=False)
     truth = json.loads((folder / "subject.json").read_text())["formants_hz"]
@@ -44,8 +45,15 @@ def recorded(tmp_path_factory, config):
 
 def glides_of(recorded, config):
     folder, f0_csv, _ = recorded
-    return subject_glides("syn98", folder, config["recordings"], config["stimuli"], config["analysis"]["window"],
-                          config["analysis"]["exclusion"]["clip_level"], f0_csv)
+    return subject_glides(
+        "syn98",
+        folder,
+        config["recordings"],
+        config["stimuli"],
+        config["analysis"]["window"],
+        config["analysis"]["exclusion"]["clip_level"],
+        f0_csv,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -100,8 +108,11 @@ def test_bad_glides_get_a_reason_and_the_others_go_on(recorded, config):
 
 
 def test_a_vowel_without_usable_glides_has_an_empty_pooled_row(recorded, config):
-    glides = [dataclasses.replace(g, track_f0=np.full(g.track_f0.shape, np.nan)) for g in glides_of(recorded, config)
-              if g.vowel == "a"]
+    glides = [
+        dataclasses.replace(g, track_f0=np.full(g.track_f0.shape, np.nan))
+        for g in glides_of(recorded, config)
+        if g.vowel == "a"
+    ]
     table = subject_formants("syn98", glides, config["formants"], config["seed"])
     pooled = table[table["trial"].isna()]
     assert len(pooled) == 2 and pooled["f1_hz"].isna().all()
@@ -120,9 +131,22 @@ def test_stage_files(recorded, config, tmp_path):
     locks_csv = tmp_path / "formants" / "glides" / "syn98.csv"
     grid_in, grid_out = tmp_path / "dr.TextGrid", tmp_path / "textgrids" / "syn98.TextGrid"
     grid_in.write_text(textgrid_text({"glide": []}, sf.info(str(folder / "session.wav")).duration))
-    run_formants_subject("syn98", folder, config["recordings"], config["stimuli"], config["analysis"]["window"],
-                         config["analysis"]["exclusion"]["clip_level"], config["formants"], config["seed"], f0_csv,
-                         out, levels, glides_csv=locks_csv, textgrid_in=grid_in, textgrid_out=grid_out)
+    run_formants_subject(
+        "syn98",
+        folder,
+        config["recordings"],
+        config["stimuli"],
+        config["analysis"]["window"],
+        config["analysis"]["exclusion"]["clip_level"],
+        config["formants"],
+        config["seed"],
+        f0_csv,
+        out,
+        levels,
+        glides_csv=locks_csv,
+        textgrid_in=grid_in,
+        textgrid_out=grid_out,
+    )
     locks = pd.read_csv(locks_csv)
     assert list(locks.columns) == list(SUBJECT_LOCK_COLUMNS) and len(locks) == 16
     assert (locks.groupby("vowel")["f1_hz"].first() / pd.Series(truth) - 1).abs().max() < 0.03
@@ -156,8 +180,9 @@ def test_missing_f0_frames_name_the_file_and_the_fix(recorded, config, tmp_path)
     f0 = pd.read_csv(f0_csv)
     f0[f0["trial"] != f0["trial"].iloc[0]].to_csv(short, index=False)
     with pytest.raises(ValueError, match="rerun the analysis"):
-        subject_glides("syn98", folder, config["recordings"], config["stimuli"], config["analysis"]["window"], 0.999,
-                       short)
+        subject_glides(
+            "syn98", folder, config["recordings"], config["stimuli"], config["analysis"]["window"], 0.999, short
+        )
 
 
 def test_one_wav_per_trial_gives_the_same_table_as_the_session(recorded, config, tmp_path):
@@ -171,11 +196,16 @@ def test_one_wav_per_trial_gives_the_same_table_as_the_session(recorded, config,
     for row in trials.itertuples(index=False):
         i0 = int(round((row.glide_onset_s - 0.3) * fs))
         name = f"takes/trial{row.trial:02d}.wav"
-        sf.write(split / name, x[i0:i0 + int(4.5 * fs)], fs, subtype="PCM_16")
+        sf.write(split / name, x[i0 : i0 + int(4.5 * fs)], fs, subtype="PCM_16")
         rows.append({**row._asdict(), "glide_onset_s": 0.3, "file": name})
     pd.DataFrame(rows).to_csv(split / "trials.csv", index=False)
-    args = (config["recordings"], config["stimuli"], config["analysis"]["window"],
-            config["analysis"]["exclusion"]["clip_level"], f0_csv)
+    args = (
+        config["recordings"],
+        config["stimuli"],
+        config["analysis"]["window"],
+        config["analysis"]["exclusion"]["clip_level"],
+        f0_csv,
+    )
     a = subject_formants("syn98", subject_glides("syn98", folder, *args), config["formants"], config["seed"])
     b = subject_formants("syn98", subject_glides("syn98", split, *args), config["formants"], config["seed"])
     # the same samples; only the frames' absolute times differ (rounding, Praat's frame grid,

@@ -18,8 +18,7 @@ def test_one_virtual_subject_from_recording_to_formants_and_a_config_edit_reruns
     wf = workflow_copy
     wf.write_subjects([{"subject_id": "syn01", "n_blocks": 1, "synthetic": "pass", "notes": "tiny"}])
     # (the statistics read dr.csv: with one subject they have no mixed model and stop)
-    targets = ("stage_formants", "results/glides/all.csv", "results/glides/dr.csv",
-               "results/textgrids/syn01.TextGrid")
+    targets = ("stage_formants", "results/glides/all.csv", "results/glides/dr.csv", "results/textgrids/syn01.TextGrid")
     wf.run(*targets)
     table = pd.read_csv(wf.root / "results/formants/syn01.csv", dtype={"trial": "Int64"})
     assert list(table.columns) == list(FORMANT_COLUMNS)
@@ -48,8 +47,13 @@ def test_one_virtual_subject_from_recording_to_formants_and_a_config_edit_reruns
     assert n_points == glides[["t_f1_cross_reference_s", "t_f1_cross_s"]].notna().sum().sum()
     # a formants setting reruns the formants jobs only: not the analysis (dr.csv stays as it is)
     wf.update_config({"formants": {"floor_margin_db": 15.0}})
-    assert wf.planned_jobs(*targets) == {"formants_subject": 1, "formants_figure": 1, "formants_aggregate": 1,
-                                         "formants_locking": 1, "stage_formants": 1}
+    assert wf.planned_jobs(*targets) == {
+        "formants_subject": 1,
+        "formants_figure": 1,
+        "formants_aggregate": 1,
+        "formants_locking": 1,
+        "stage_formants": 1,
+    }
     assert (wf.root / "results/figures/formants/syn01.png").stat().st_size > 10_000
     # one subject: the locking table and its Table 1, no mixed model (it needs two subjects)
     glides = pd.read_csv(wf.root / "results/formants/glides.csv")

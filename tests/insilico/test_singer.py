@@ -15,8 +15,15 @@ def calibration(config):
     return calibrate(variant_config(config["simulator"], config["insilico"]["source"]))
 
 
-TRIALS = pd.DataFrame({"trial": [1, 2, 3], "block": [1, 1, 1], "vowel": ["i", "a", "i"],
-                       "direction": ["rise", "fall", "fall"], "speed": ["fast", "fast", "slow"]})
+TRIALS = pd.DataFrame(
+    {
+        "trial": [1, 2, 3],
+        "block": [1, 1, 1],
+        "vowel": ["i", "a", "i"],
+        "direction": ["rise", "fall", "fall"],
+        "speed": ["fast", "fast", "slow"],
+    }
+)
 
 
 def test_voice_draws_in_the_configured_ranges(config):
@@ -45,8 +52,8 @@ def test_intervals_reproduce_one_uninterrupted_run(config):
     p = np.concatenate([np.full(n_pre, 3.0), np.linspace(3.0, 4.0, n_c * n_int + 1)])
     whole = model.simulate(p, feedback=True)
     run = model.start()
-    run.advance(p[:n_pre + 1])
-    parts = [run.advance(p[n_pre + k * n_c: n_pre + (k + 1) * n_c + 1])[:, 0] for k in range(n_int)]
+    run.advance(p[: n_pre + 1])
+    parts = [run.advance(p[n_pre + k * n_c : n_pre + (k + 1) * n_c + 1])[:, 0] for k in range(n_int)]
     seg = np.concatenate(parts)
     ref = whole.opening_m[n_pre:]
     scale = np.max(np.abs(ref))

@@ -5,8 +5,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from modallock.insilico.labels import gain_label
 from modallock.insilico.compensation import jumps_per_glide
+from modallock.insilico.labels import gain_label
 from modallock.insilico.stage import run_stats
 
 FIXTURE = Path(__file__).parents[1] / "stats" / "data" / "glides_fixture.csv"
@@ -33,8 +33,12 @@ def test_jumps_counted_per_glide_and_vowel():
     t = np.arange(0, 1, 0.005)
     smooth = 200 + 100 * t
     jump = np.where(t < 0.5, 200.0, 300.0)  # one step of 100 Hz
-    truth = pd.concat([pd.DataFrame({"trial": 1, "time_s": t, "f0_hz": smooth}),
-                       pd.DataFrame({"trial": 2, "time_s": t, "f0_hz": jump})])
+    truth = pd.concat(
+        [
+            pd.DataFrame({"trial": 1, "time_s": t, "f0_hz": smooth}),
+            pd.DataFrame({"trial": 2, "time_s": t, "f0_hz": jump}),
+        ]
+    )
     trials = pd.DataFrame({"trial": [1, 2], "vowel": ["i", "a"]})
     got = jumps_per_glide(truth, trials, {"jump_min_hz": 40.0, "jump_window_s": 0.03})
     assert got == {"i": 0.0, "a": 1.0}

@@ -10,8 +10,8 @@ from scipy import stats
 from modallock.analysis.glides import GLIDE_COLUMNS
 from modallock.config import load_config
 from modallock.insilico.accuracy import fading_ends, gain_accuracy
-from modallock.insilico.singer import TRUTH_COLUMNS
 from modallock.insilico.compensation import COMPENSATION_COLUMNS
+from modallock.insilico.singer import TRUTH_COLUMNS
 
 pytestmark = pytest.mark.workflow
 
@@ -53,7 +53,10 @@ def test_no_feedback_no_counter_pressure_gives_no_vowel_effect(workflow_copy):
     for rec in sorted((out / "g0" / "recordings").iterdir()):
         t = pd.read_csv(rec / "truth.csv").dropna(subset=["f0_hz", "f_tilde_hz"])
         r = t["f0_hz"] / t["f_tilde_hz"]
-        ratio[rec.name], p_sub[rec.name] = r.median(), json.loads((rec / "subject.json").read_text())["voice"]["p_sub_pa"]
+        ratio[rec.name], p_sub[rec.name] = (
+            r.median(),
+            json.loads((rec / "subject.json").read_text())["voice"]["p_sub_pa"],
+        )
         assert r.quantile(0.75) - r.quantile(0.25) < 0.04, rec.name
         if p_sub[rec.name] >= 950.0:
             assert abs(ratio[rec.name] - 1) < 0.01, (rec.name, ratio[rec.name])

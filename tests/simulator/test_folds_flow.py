@@ -6,7 +6,12 @@ import numpy as np
 import pytest
 
 from modallock.simulator.flow import (
-    CLOSURE_FLOOR_M, SERIES_THRESHOLD, aero_forces, f1_shape, flow_velocity, glottal_load,
+    CLOSURE_FLOOR_M,
+    SERIES_THRESHOLD,
+    aero_forces,
+    f1_shape,
+    flow_velocity,
+    glottal_load,
 )
 from modallock.simulator.folds import rk4_step
 from modallock.simulator.model import female_parameters

@@ -16,8 +16,14 @@ from modallock.simulator.model import VowelModel, variant_config
 from modallock.simulator.stage import simulate_checked
 
 OE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
-PREDICTED = tuple(f"{speed}-{direction}-{vowel}" for vowel in ("i", "a") for speed in ("fast", "slow")
-                  for direction in ("rise", "fall"))
+PREDICTED = tuple(
+    f"{speed}-{direction}-{vowel}"
+    for vowel in ("i", "a")
+    for speed in ("fast", "slow")
+    for direction in ("rise", "fall")
+)
+
+
 @pytest.fixture(scope="module")
 def rows(config):
     sim = variant_config(config["simulator"], "interactive")

@@ -16,8 +16,10 @@ import pytest
 from modallock.simulator import peer_vtl as pv
 from modallock.simulator.jumps import JUMP_COLUMNS
 
-needs_vtl = pytest.mark.skipif(importlib.util.find_spec("vocaltractlab_cython") is None,
-                               reason="VocalTractLab is not installed (optional extra: pip install -e '.[peer]')")
+needs_vtl = pytest.mark.skipif(
+    importlib.util.find_spec("vocaltractlab_cython") is None,
+    reason="VocalTractLab is not installed (optional extra: pip install -e '.[peer]')",
+)
 
 SPEAKER = """<speaker>
   <glottis_models>
@@ -37,8 +39,9 @@ def test_select_glottis_model_marks_exactly_the_named_model():
     assert '<glottis_model type="Triangular glottis" selected="1">' in out
     assert '<glottis_model type="Geometric glottis" selected="0">' in out
     # nothing but the flags changes
-    assert out.replace('selected="1"', "").replace('selected="0"', "") == \
-        SPEAKER.replace('selected="1"', "").replace('selected="0"', "")
+    assert out.replace('selected="1"', "").replace('selected="0"', "") == SPEAKER.replace('selected="1"', "").replace(
+        'selected="0"', ""
+    )
 
 
 def test_select_glottis_model_names_the_models_it_has():
@@ -47,10 +50,12 @@ def test_select_glottis_model_names_the_models_it_has():
 
 
 def test_bad_runs_are_refused_naming_the_key_and_the_choices():
-    xml = SPEAKER.replace("<glottis_models>", '<shape name="a">\n</shape>\n<shape name="2">\n</shape>\n'
-                          "<glottis_models>").replace(
+    xml = SPEAKER.replace(
+        "<glottis_models>", '<shape name="a">\n</shape>\n<shape name="2">\n</shape>\n<glottis_models>'
+    ).replace(
         '<glottis_model type="Triangular glottis" selected="0">',
-        '<glottis_model type="Triangular glottis" selected="0">\n<shape name="modal">\n</shape>')
+        '<glottis_model type="Triangular glottis" selected="0">\n<shape name="modal">\n</shape>',
+    )
     assert pv.speaker_shapes(xml, "Triangular glottis") == (["a", "2"], ["modal"])
     cfg = {"speaker": "JD3", "glottis_model": "Triangular glottis", "glottis_shape": "modal"}
     run = {"tract_shape": "2", "f_low_hz": 150.0, "f_high_hz": 450.0, "duration_s": 2.5}
@@ -71,6 +76,7 @@ def test_first_peak_is_the_lowest_resonance_to_a_fraction_of_a_bin():
     def spectrum(x):
         def resonance(fr, bw):
             return 1.0 / np.abs(1 - (x / fr) ** 2 + 1j * x * bw / fr**2)
+
         return resonance(318.3, 60.0) + 0.3 * resonance(1450.0, 90.0)
 
     mag = spectrum(f)
@@ -152,9 +158,23 @@ def _branch_run(step_hz=0.5, f1=320.0):
     rows = []
     for direction, cmd, f0 in (("rise", up, f_up), ("fall", down, f_down)):
         t = np.arange(len(cmd)) * dt
-        rows.append(pd.DataFrame({"glide": f"synth_{direction}", "run": "synth", "vowel": "2", "direction": direction,
-                                  "feedback": True, "time_s": t, "f_tilde_hz": cmd, "f0_praat_hz": f0,
-                                  "subharmonic": False, "f0_hz": f0, "f1_hz": f1}))
+        rows.append(
+            pd.DataFrame(
+                {
+                    "glide": f"synth_{direction}",
+                    "run": "synth",
+                    "vowel": "2",
+                    "direction": direction,
+                    "feedback": True,
+                    "time_s": t,
+                    "f_tilde_hz": cmd,
+                    "f0_praat_hz": f0,
+                    "subharmonic": False,
+                    "f0_hz": f0,
+                    "f1_hz": f1,
+                }
+            )
+        )
     traj = pd.concat(rows, ignore_index=True)
     traj["run_time_s"] = np.arange(len(traj)) * dt
     return traj[list(pv.TRAJECTORY_COLUMNS)]
@@ -165,7 +185,10 @@ def test_jumps_and_summary_of_a_run_with_known_branches(config):
     cfg = config["simulator"]["vtl"]
     rows = pv.jump_rows(traj, cfg["jumps"])
     jumps = pv.jumps_table(rows)
-    assert list(jumps.columns) == [*JUMP_COLUMNS, *(() if "source" in JUMP_COLUMNS else ("source",))] and (jumps["source"] == "vtl").all()
+    assert (
+        list(jumps.columns) == [*JUMP_COLUMNS, *(() if "source" in JUMP_COLUMNS else ("source",))]
+        and (jumps["source"] == "vtl").all()
+    )
     rise, fall = jumps.set_index("direction").loc["rise"], jumps.set_index("direction").loc["fall"]
     assert rise["n_jumps"] == 1 and rise["jump_from_hz"] == pytest.approx(320, abs=2.5)
     assert rise["jump_to_hz"] == pytest.approx(432, abs=3)
@@ -186,7 +209,9 @@ def test_jumps_and_summary_of_a_run_with_known_branches(config):
     assert s["phi_d_hz"] == pytest.approx(399.5 - 307.5)
     assert 318.0 <= s["plateau_f0_min_hz"] < s["plateau_f0_max_hz"] <= 322.0
     assert s["plateau_f0_over_f1"] == pytest.approx(1.0, abs=0.005)
-    assert s["rise_gap_low_hz"] == pytest.approx(s["plateau_f0_max_hz"]) and s["rise_gap_high_hz"] == pytest.approx(430.5)
+    assert s["rise_gap_low_hz"] == pytest.approx(s["plateau_f0_max_hz"]) and s["rise_gap_high_hz"] == pytest.approx(
+        430.5
+    )
     assert s["subharmonic_s"] == 0.0
 
 
@@ -237,8 +262,10 @@ def test_vtl_speaker_has_the_triangular_glottis_and_the_reference_f1(config):
         # the triangular glottis's six control parameters (the geometric glottis has 11)
         assert voice.glottis_param_names() == ["F0", "PR", "XB", "XT", "AA", "AS"]
         assert voice.glottis("modal")[1] == pytest.approx(8000.0)  # lung pressure 800 Pa (in dPa)
-        f1 = {s: voice.f1_hz(voice.tract(s), cfg["transfer_function_samples"], tuple(cfg["f1_search_hz"]))
-              for s in ("2", "a")}
+        f1 = {
+            s: voice.f1_hz(voice.tract(s), cfg["transfer_function_samples"], tuple(cfg["f1_search_hz"]))
+            for s in ("2", "a")
+        }
     assert f1["2"] == pytest.approx(318.0, abs=1.5) and f1["a"] == pytest.approx(668.0, abs=1.5)
     vtl, _ = pv.vtl_api()
     assert vtl.get_constants()["n_glottis_params"] == 11  # the default speaker again after the block

@@ -7,8 +7,8 @@ import pandas as pd
 import pytest
 
 from modallock.simulator import diagnostics
-from modallock.simulator.sources import interactive
 from modallock.simulator.model import VowelModel, variant_config
+from modallock.simulator.sources import interactive
 from modallock.simulator.tract import AreaFunction, assemble, cn_step, crank_nicolson, energy
 
 
@@ -25,8 +25,24 @@ def test_closed_lossless_tract_takes_exactly_the_work_done_on_it():
     work = np.empty_like(psi)
     p_c = np.zeros(n + 1)
     for k in range(n):
-        cn_step(psi, pi, flow_velocity[k], flow_velocity[k + 1], cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub,
-                cn.s_cprime, cn.s_inv, cn.s_low, dt, cn.c2, cn.source_gain, work)
+        cn_step(
+            psi,
+            pi,
+            flow_velocity[k],
+            flow_velocity[k + 1],
+            cn.b_diag,
+            cn.b_off,
+            cn.k_diag,
+            cn.k_off,
+            cn.s_sub,
+            cn.s_cprime,
+            cn.s_inv,
+            cn.s_low,
+            dt,
+            cn.c2,
+            cn.source_gain,
+            work,
+        )
         p_c[k + 1] = rho * pi[0]
     volume_flow = fem.area_glottis_m2 * flow_velocity
     stored = rho / c**2 * energy(fem, psi, pi)  # J
@@ -144,8 +160,9 @@ def test_interactive_source_never_gives_the_tract_more_than_the_lungs(config):
     model = VowelModel(sim, "oe")
     res = model.simulate(np.full(int(0.4 / model.dt) + 1, 2.0), feedback=True)
     keep = slice(int(0.2 / model.dt), None)
-    ratios = diagnostics.power_ratios(res.counter_pressure_pa[keep], res.glottal_flow_m3_s[keep], model.p_sub,
-                                  int(0.05 / model.dt))
+    ratios = diagnostics.power_ratios(
+        res.counter_pressure_pa[keep], res.glottal_flow_m3_s[keep], model.p_sub, int(0.05 / model.dt)
+    )
     assert 0.0 < np.nanmax(ratios) <= 1.0
 
 
@@ -154,14 +171,50 @@ def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
     from modallock.simulator.stage import COMPARISON_COLUMNS, JUMPS_CSV_COLUMNS, comparison_table
 
     base = {c: np.nan for c in JUMPS_CSV_COLUMNS}
-    ours = pd.DataFrame([dict(base, glide="oe_rise", source="paper", direction="rise", f1_hz=647.0, n_jumps=1,
-                              jump_from_hz=492.0, jump_to_hz=614.0, lock_f0_hz=651.0, phi_hz=135.0)])
-    peer = pd.DataFrame([dict(base, glide="vtl_rise", source="vtl", direction="rise", f1_hz=318.0, n_jumps=1,
-                              jump_from_hz=325.0, jump_to_hz=440.0, lock_f0_hz=325.0)])
+    ours = pd.DataFrame(
+        [
+            dict(
+                base,
+                glide="oe_rise",
+                source="paper",
+                direction="rise",
+                f1_hz=647.0,
+                n_jumps=1,
+                jump_from_hz=492.0,
+                jump_to_hz=614.0,
+                lock_f0_hz=651.0,
+                phi_hz=135.0,
+            )
+        ]
+    )
+    peer = pd.DataFrame(
+        [
+            dict(
+                base,
+                glide="vtl_rise",
+                source="vtl",
+                direction="rise",
+                f1_hz=318.0,
+                n_jumps=1,
+                jump_from_hz=325.0,
+                jump_to_hz=440.0,
+                lock_f0_hz=325.0,
+            )
+        ]
+    )
     ours.to_csv(tmp_path / "jumps.csv", index=False)
     peer.to_csv(tmp_path / "vtl.csv", index=False)
-    pd.DataFrame([{"glide": "oe_rise", "source": "paper", "passes": False, "failed": "power_ratio",
-                   "operating_point": "oe areas x0.1565"}]).to_csv(tmp_path / "physics.csv", index=False)
+    pd.DataFrame(
+        [
+            {
+                "glide": "oe_rise",
+                "source": "paper",
+                "passes": False,
+                "failed": "power_ratio",
+                "operating_point": "oe areas x0.1565",
+            }
+        ]
+    ).to_csv(tmp_path / "physics.csv", index=False)
     table = comparison_table([tmp_path / "jumps.csv", tmp_path / "vtl.csv"], tmp_path / "physics.csv")
     assert list(table.columns) == list(COMPARISON_COLUMNS)
     assert list(table["source"]) == ["paper", "vtl"]
@@ -170,8 +223,9 @@ def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
     assert table["physics_failed"].iloc[0] == "power_ratio" and pd.isna(table["physics_passes"].iloc[1])
     from modallock.simulator.stage import run_comparison
 
-    run_comparison([tmp_path / "jumps.csv", tmp_path / "vtl.csv"], tmp_path / "physics.csv", tmp_path / "c.csv",
-                   tmp_path / "c.md")
+    run_comparison(
+        [tmp_path / "jumps.csv", tmp_path / "vtl.csv"], tmp_path / "physics.csv", tmp_path / "c.csv", tmp_path / "c.md"
+    )
     lines = (tmp_path / "c.md").read_text().splitlines()
     assert lines[0].startswith("| source | glide |") and len(lines) == 4 and "| vtl | vtl_rise |" in lines[3]
 

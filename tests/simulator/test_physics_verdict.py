@@ -57,10 +57,27 @@ def baseline() -> diagnostics.GlideSignals:
     half = f0 + 4.9
     half[100:108] = np.nan
     return diagnostics.GlideSignals(
-        dt=DT, p_sub=P_SUB, rho=RHO, width_m=WIDTH, mass=MASS, stiffness=STIFFNESS, p_c=p_c, p_drive=p_c,
-        flow=flow, opening=opening, beta=beta, p=np.ones(N), beta_clip_kg_s=BETA_CLIP, damping_ratio_checked=True,
-        frame_step_s=FRAME_S, f0=f0, f0_perturbed=f0 + 0.9, f0_half_step=half, jumps=dict(JUMPS),
-        jumps_half_step={k: v + 4.9 if k != "n_jumps" else v for k, v in JUMPS.items()})
+        dt=DT,
+        p_sub=P_SUB,
+        rho=RHO,
+        width_m=WIDTH,
+        mass=MASS,
+        stiffness=STIFFNESS,
+        p_c=p_c,
+        p_drive=p_c,
+        flow=flow,
+        opening=opening,
+        beta=beta,
+        p=np.ones(N),
+        beta_clip_kg_s=BETA_CLIP,
+        damping_ratio_checked=True,
+        frame_step_s=FRAME_S,
+        f0=f0,
+        f0_perturbed=f0 + 0.9,
+        f0_half_step=half,
+        jumps=dict(JUMPS),
+        jumps_half_step={k: v + 4.9 if k != "n_jumps" else v for k, v in JUMPS.items()},
+    )
 
 
 def changed(sig: diagnostics.GlideSignals, **arrays) -> diagnostics.GlideSignals:
@@ -192,11 +209,16 @@ def test_every_limit_broken_at_once_is_named_in_the_order_of_the_limits(cfg):
     opening = np.where(b.opening < 0, 1.1 * b.opening, b.opening)  # overlap 0.108 mm
     beta = np.where(b.beta > BETA_CLIP[0], 0.042, b.beta)  # ζ 0.21
     beta[3000:3120] = BETA_CLIP[0]  # 2 % at the clip
-    sig = changed(b, opening=opening, flow=b.flow * 1.12 / 1.08, beta=beta,
-                  p_c=np.where(b.opening > 0, 1.08 * P_SUB, 1.3 * P_SUB),
-                  f0_perturbed=_frames(b.f0 + 1.2, slice(0, N_FRAMES, 20), np.nan),
-                  f0_half_step=_frames(b.f0_half_step + 0.5, slice(0, N_FRAMES, 50), np.nan),
-                  jumps_half_step=dict(b.jumps_half_step, n_jumps=0))
+    sig = changed(
+        b,
+        opening=opening,
+        flow=b.flow * 1.12 / 1.08,
+        beta=beta,
+        p_c=np.where(b.opening > 0, 1.08 * P_SUB, 1.3 * P_SUB),
+        f0_perturbed=_frames(b.f0 + 1.2, slice(0, N_FRAMES, 20), np.nan),
+        f0_half_step=_frames(b.f0_half_step + 0.5, slice(0, N_FRAMES, 50), np.nan),
+        jumps_half_step=dict(b.jumps_half_step, n_jumps=0),
+    )
     row = diagnostics.glide_verdict(sig, cfg)
     assert row["failed"].split(";") == LIMIT_NAMES
 
@@ -332,11 +354,14 @@ def test_chaos_difference_of_tracks_never_voiced_together():
 JUMP = {"n_jumps": 1, "jump_from_hz": 490.0, "jump_to_hz": 610.0, "lock_f0_hz": 640.0}
 
 
-@pytest.mark.parametrize(("half_step", "expected"), [
-    ({}, 0.0),  # the same figures: no difference
-    ({"lock_f0_hz": np.nan}, np.inf),  # a lock in one run only
-    ({"jump_from_hz": np.nan}, np.inf),
-])
+@pytest.mark.parametrize(
+    ("half_step", "expected"),
+    [
+        ({}, 0.0),  # the same figures: no difference
+        ({"lock_f0_hz": np.nan}, np.inf),  # a lock in one run only
+        ({"jump_from_hz": np.nan}, np.inf),
+    ],
+)
 def test_step_difference_of_jump_figures(half_step, expected):
     assert diagnostics.step_difference(JUMP, dict(JUMP, **half_step)) == expected
 
@@ -366,8 +391,7 @@ def test_interval_mean_power_needs_two_samples_of_the_same_length():
 def test_windows_of_two_samples_and_a_signal_shorter_than_a_window():
     """Windows of 2: RMS of [3, 4] and [0, 0] (the fifth sample, a partial window, is left
     out); a signal of 3 samples in windows of 10 is one window of all of it."""
-    np.testing.assert_allclose(diagnostics.windowed_rms(np.array([3.0, 4.0, 0.0, 0.0, 9.0]), 2),
-                               [np.sqrt(12.5), 0.0])
+    np.testing.assert_allclose(diagnostics.windowed_rms(np.array([3.0, 4.0, 0.0, 0.0, 9.0]), 2), [np.sqrt(12.5), 0.0])
     np.testing.assert_allclose(diagnostics.windowed_rms(np.array([9.0, 0.0, 0.0]), 10), [np.sqrt(27.0)])
     assert diagnostics.windowed_rms(np.arange(19.0), 10).size == 1  # 2 n − 1 samples: one whole window
 

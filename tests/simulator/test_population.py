@@ -8,8 +8,13 @@ import pytest
 
 from modallock.simulator.population import draws, effect_table, vowel_effects
 
-POP = {"n_draws": 20, "seed": 7, "f1_i_range_hz": [270.0, 350.0], "p_sub_range_pa": [500.0, 1000.0],
-       "n_bootstrap": 2000}
+POP = {
+    "n_draws": 20,
+    "seed": 7,
+    "f1_i_range_hz": [270.0, 350.0],
+    "p_sub_range_pa": [500.0, 1000.0],
+    "n_bootstrap": 2000,
+}
 
 
 def test_draws_are_seeded_and_put_f1_in_range():
@@ -24,7 +29,7 @@ def test_vowel_effect_of_a_known_population():
     rows = []
     for d in range(10):
         for vowel, dr in (("i", 0.30 + 0.01 * d), ("a", 0.32)):
-            for k in range(4):
+            for _ in range(4):
                 rows.append({"draw": d, "vowel": vowel, "dr": dr})
     pop = pd.DataFrame(rows)
     eff = vowel_effects(pop)

@@ -14,8 +14,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from modallock.simulator.acceptance import (ACCEPTANCE_GLIDES, acceptance_checks, no_feedback_deviation, simulate_glides,
-                                             sustain_ratio)
+from modallock.simulator.acceptance import (
+    ACCEPTANCE_GLIDES,
+    acceptance_checks,
+    no_feedback_deviation,
+    simulate_glides,
+    sustain_ratio,
+)
 from modallock.simulator.glides import calibrate, experiment_glides
 from modallock.simulator.jumps import analyse_glide
 from modallock.simulator.model import SimulationUnstable, VowelModel
@@ -27,7 +32,7 @@ def test_halving_the_time_step_changes_f0_by_under_half_a_percent(config):
     for dt in (2e-5, 1e-5):
         model = VowelModel(config["simulator"], "oe", dt=dt)
         res = model.simulate(np.full(int(round(0.5 / dt)) + 1, 4.0), feedback=True)
-        f0.append(steady_f0(res.opening_m[int(round(0.3 / dt)):], dt))
+        f0.append(steady_f0(res.opening_m[int(round(0.3 / dt)) :], dt))
     assert 300 < f0[0] < 450
     assert abs(f0[1] / f0[0] - 1) < 5e-3
 
@@ -121,8 +126,17 @@ def test_a_one_frame_pitch_excursion_is_not_a_jump(config):
     f_tilde = np.linspace(300.0, 400.0, 200)
     f0 = f_tilde.copy()
     f0[60] += 150.0  # one-frame excursion
-    traj = pd.DataFrame({"glide": "g", "vowel": "oe", "direction": "rise", "feedback": True, "time_s": t,
-                         "f_tilde_hz": f_tilde, "f0_hz": f0})
+    traj = pd.DataFrame(
+        {
+            "glide": "g",
+            "vowel": "oe",
+            "direction": "rise",
+            "feedback": True,
+            "time_s": t,
+            "f_tilde_hz": f_tilde,
+            "f0_hz": f0,
+        }
+    )
     assert analyse_glide(traj, 647.0, jc)["n_jumps"] == 0
     f0[120:] += 150.0  # a real jump, held
     row = analyse_glide(traj.assign(f0_hz=f0), 647.0, jc)

@@ -33,8 +33,17 @@ BEFORE = {
 
 def digest(res) -> str:
     h = hashlib.sha256()
-    for a in (res.time_s, res.p, res.opening_m, res.flow_velocity_m_s, res.glottal_flow_m3_s, res.lip_pressure_pa,
-              res.counter_pressure_pa, res.beta_kg_s, res.amplitude_m):
+    for a in (
+        res.time_s,
+        res.p,
+        res.opening_m,
+        res.flow_velocity_m_s,
+        res.glottal_flow_m3_s,
+        res.lip_pressure_pa,
+        res.counter_pressure_pa,
+        res.beta_kg_s,
+        res.amplitude_m,
+    ):
         h.update(np.ascontiguousarray(a, float).tobytes())
     for key in sorted(res.final_state):
         h.update(np.ascontiguousarray(res.final_state[key], float).tobytes())
@@ -59,7 +68,7 @@ def test_a_run_advanced_in_pieces_is_the_whole_run(config, source):
     p = np.linspace(2.0, 5.0, 4001)
     whole = model.simulate(p)
     run = model.start()
-    parts = [run.advance(p[k * 100: (k + 1) * 100 + 1]) for k in range(40)]
+    parts = [run.advance(p[k * 100 : (k + 1) * 100 + 1]) for k in range(40)]
     pieces = np.concatenate(parts)
     for col, ref in ((0, whole.opening_m), (3, whole.counter_pressure_pa)):
         assert np.max(np.abs(pieces[:, col] - ref)) <= 1e-12 * np.max(np.abs(ref))
@@ -93,8 +102,10 @@ def test_no_import_cycle_in_the_simulator_package():
         name = ".".join(parts[:-1] if is_pkg else parts)
         package = name if is_pkg else name.rsplit(".", 1)[0]
         modules[name] = (path, package)
-    graph = {name: {m for m in _imports(path, package) if m in modules and m != name}
-             for name, (path, package) in modules.items()}
+    graph = {
+        name: {m for m in _imports(path, package) if m in modules and m != name}
+        for name, (path, package) in modules.items()
+    }
     # a package's __init__ importing its own submodules is not a cycle of those submodules
     for name in graph:
         graph[name] = {m for m in graph[name] if not name.startswith(m + ".")}
@@ -107,7 +118,7 @@ def test_no_import_cycle_in_the_simulator_package():
         state[node] = 1
         for nxt in graph[node]:
             if state.get(nxt) == 1:
-                raise AssertionError("import cycle: " + " -> ".join(trail[trail.index(nxt):] + [nxt]))
+                raise AssertionError("import cycle: " + " -> ".join(trail[trail.index(nxt) :] + [nxt]))
             if nxt not in state:
                 visit(nxt, trail + [nxt])
         state[node] = 2
@@ -125,8 +136,9 @@ def test_no_branch_on_a_source_name_outside_the_sources():
         if "sources" in path.parts:
             continue
         for node in ast.walk(ast.parse(path.read_text())):
-            if isinstance(node, ast.Compare) and any(isinstance(c, ast.Constant) and c.value in SOURCES
-                                                     for c in node.comparators):
+            if isinstance(node, ast.Compare) and any(
+                isinstance(c, ast.Constant) and c.value in SOURCES for c in node.comparators
+            ):
                 left = ast.unparse(node.left)
                 if "source" in left:
                     offenders.append(f"{path.name}:{node.lineno}: {ast.unparse(node)}")

@@ -8,8 +8,16 @@ import pytest
 
 from modallock.simulator.model import AREA_DIR, VowelModel, load_vowel
 from modallock.simulator.tract import (
-    AreaFunction, assemble, cn_step, crank_nicolson, energy, modal_crank_nicolson, modal_step, read_area_function,
-    resonances, resonances_open,
+    AreaFunction,
+    assemble,
+    cn_step,
+    crank_nicolson,
+    energy,
+    modal_crank_nicolson,
+    modal_step,
+    read_area_function,
+    resonances,
+    resonances_open,
 )
 
 C = 350.0
@@ -69,14 +77,46 @@ def test_crank_nicolson_conserves_energy_of_the_closed_lossless_tract(config):
     work = np.empty_like(psi)
     e0 = energy(fem, psi, pi)
     for _ in range(20000):
-        cn_step(psi, pi, 0.0, 0.0, cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub, cn.s_cprime, cn.s_inv, cn.s_low,
-                dt, cn.c2, cn.source_gain, work)
+        cn_step(
+            psi,
+            pi,
+            0.0,
+            0.0,
+            cn.b_diag,
+            cn.b_off,
+            cn.k_diag,
+            cn.k_off,
+            cn.s_sub,
+            cn.s_cprime,
+            cn.s_inv,
+            cn.s_low,
+            dt,
+            cn.c2,
+            cn.source_gain,
+            work,
+        )
     assert abs(energy(fem, psi, pi) / e0 - 1) < 1e-10
     # with the lip resistance the same scheme dissipates
     cn_lossy = crank_nicolson(fem, 0.1, dt)
     for _ in range(2000):
-        cn_step(psi, pi, 0.0, 0.0, cn_lossy.b_diag, cn_lossy.b_off, cn_lossy.k_diag, cn_lossy.k_off,
-                cn_lossy.s_sub, cn_lossy.s_cprime, cn_lossy.s_inv, cn_lossy.s_low, dt, cn_lossy.c2, cn_lossy.source_gain, work)
+        cn_step(
+            psi,
+            pi,
+            0.0,
+            0.0,
+            cn_lossy.b_diag,
+            cn_lossy.b_off,
+            cn_lossy.k_diag,
+            cn_lossy.k_off,
+            cn_lossy.s_sub,
+            cn_lossy.s_cprime,
+            cn_lossy.s_inv,
+            cn_lossy.s_low,
+            dt,
+            cn_lossy.c2,
+            cn_lossy.source_gain,
+            work,
+        )
     assert energy(fem, psi, pi) < 0.9 * e0
 
 
@@ -100,8 +140,24 @@ def test_modal_crank_nicolson_is_the_same_map_as_the_tridiagonal_solve(config):
     y = mc.to_modal(psi, pi)
     ref, got = np.empty((len(t) - 1, 2)), np.empty((len(t) - 1, 2))
     for i in range(len(t) - 1):
-        cn_step(psi, pi, v[i], v[i + 1], cn.b_diag, cn.b_off, cn.k_diag, cn.k_off, cn.s_sub, cn.s_cprime, cn.s_inv,
-                cn.s_low, dt, cn.c2, cn.source_gain, work)
+        cn_step(
+            psi,
+            pi,
+            v[i],
+            v[i + 1],
+            cn.b_diag,
+            cn.b_off,
+            cn.k_diag,
+            cn.k_off,
+            cn.s_sub,
+            cn.s_cprime,
+            cn.s_inv,
+            cn.s_low,
+            dt,
+            cn.c2,
+            cn.source_gain,
+            work,
+        )
         ref[i] = pi[0], pi[-1]
         got[i] = modal_step(y, v[i] + v[i + 1], mc.table)
     assert np.abs(ref).max() > 0

@@ -65,7 +65,8 @@ def test_the_flow_steps_solve_their_own_equations(sim):
     cst = fp.constants(1.14, 1.85e-5, 0.37, 1000.0)
     inertance, resistance, kinetic = channel(3e-6, 2e-6, cst)
     assert flow_rate_of_change(1e-4, 3e-6, 2e-6, 1000.0, 50.0, cst) == pytest.approx(
-        950.0 - resistance * 1e-4 - kinetic * 1e-8)
+        950.0 - resistance * 1e-4 - kinetic * 1e-8
+    )
     assert flow_rate_of_change(1e-4, -1e-7, 2e-6, 1000.0, 50.0, cst) == 0.0
     with pytest.raises(ValueError, match="flow_step"):
         fp.constants(1.14, 1.85e-5, 0.37, 1000.0, "euler")
@@ -98,7 +99,9 @@ def test_calibration_covers_the_glides_and_is_nearly_proportional_to_q(calibrati
     rise = calibration[calibration["direction"] == "rise"]
     assert rise["f_tilde_hz"].min() < 187.0 and rise["f_tilde_hz"].max() > 810.0
     ratio = rise["f_tilde_hz"] / rise["p"]
-    assert ratio.min() > 125.0 and ratio.max() < 170.0  # measured 130-164 Hz per unit Q: the flow stiffens the folds most at low Q
+    assert (
+        ratio.min() > 125.0 and ratio.max() < 170.0
+    )  # measured 130-164 Hz per unit Q: the flow stiffens the folds most at low Q
 
 
 @pytest.mark.parametrize("f_tilde", [200.0, 300.0, 400.0, 550.0, 700.0])
@@ -110,8 +113,9 @@ def test_threshold_from_rest_at_pc0_is_within_half_and_twice_titze(config, sim, 
     titze = float(titze_threshold_pa(f_tilde))
     grid = titze * np.geomspace(0.5, 2.0, 9)
     assert grid[1] / grid[0] < 1.2
-    found, f0 = threshold_pa(sim, "oe", q, grid, float(config["insilico"]["heard"]["min_amplitude_mm"]), 0.6, 0.4,
-                             feedback=False)
+    found, f0 = threshold_pa(
+        sim, "oe", q, grid, float(config["insilico"]["heard"]["min_amplitude_mm"]), 0.6, 0.4, feedback=False
+    )
     assert grid[0] < found <= grid[-1]
     # f̃0 is calibrated at the variant's 1000 Pa; nearer the threshold the flow stiffens the folds less
     assert 0.8 * f_tilde < f0 < 1.05 * f_tilde
@@ -166,10 +170,20 @@ def test_locking_figures_and_robustness_of_a_constructed_glide_pair(config):
     up = np.where(ft < 600.0, ft, np.where(ft < 700.0, 0.95 * f1, ft + 80.0))
     down_ft = ft[::-1]
     down = np.where(down_ft > 650.0, down_ft, np.minimum(down_ft, 0.93 * f1))
-    rise = pd.DataFrame({"glide": "r", "vowel": "oe", "direction": "rise", "feedback": True, "time_s": t,
-                         "f_tilde_hz": ft, "f0_hz": up})
-    fall = pd.DataFrame({"glide": "f", "vowel": "oe", "direction": "fall", "feedback": True, "time_s": t,
-                         "f_tilde_hz": down_ft, "f0_hz": down})
+    rise = pd.DataFrame(
+        {"glide": "r", "vowel": "oe", "direction": "rise", "feedback": True, "time_s": t, "f_tilde_hz": ft, "f0_hz": up}
+    )
+    fall = pd.DataFrame(
+        {
+            "glide": "f",
+            "vowel": "oe",
+            "direction": "fall",
+            "feedback": True,
+            "time_s": t,
+            "f_tilde_hz": down_ft,
+            "f0_hz": down,
+        }
+    )
     row = locking_figures(rise, fall, f1, config["simulator"]["jumps"])
     assert row["plateau_from_hz"] == pytest.approx(585.0, abs=1.0) and row["plateau_to_hz"] == pytest.approx(700, abs=5)
     assert row["jump_command_hz"] == pytest.approx(700.0, abs=5.0)  # the detection window starts it a frame early

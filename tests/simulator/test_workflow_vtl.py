@@ -20,8 +20,10 @@ from modallock.simulator.peer_vtl import SUMMARY_COLUMNS, TRAJECTORY_COLUMNS, VT
 
 pytestmark = [
     pytest.mark.workflow,
-    pytest.mark.skipif(importlib.util.find_spec("vocaltractlab_cython") is None,
-                       reason="VocalTractLab is not installed (optional extra: pip install -e '.[peer]')"),
+    pytest.mark.skipif(
+        importlib.util.find_spec("vocaltractlab_cython") is None,
+        reason="VocalTractLab is not installed (optional extra: pip install -e '.[peer]')",
+    ),
 ]
 
 
@@ -40,8 +42,12 @@ def test_simulation_vtl_writes_jumps_in_the_simulators_columns(workflow_copy):
     jumps = pd.read_csv(out / "jumps.csv", dtype={"vowel": str}).set_index("glide")
     assert list(jumps.reset_index().columns) == list(VTL_JUMP_COLUMNS)
     assert set(VTL_JUMP_COLUMNS) == {*JUMP_COLUMNS, "source"}
-    assert (jumps["source"] == "vtl").all() and sorted(jumps.index) == ["short2_fall", "short2_rise",
-                                                                       "shorta_fall", "shorta_rise"]
+    assert (jumps["source"] == "vtl").all() and sorted(jumps.index) == [
+        "short2_fall",
+        "short2_rise",
+        "shorta_fall",
+        "shorta_rise",
+    ]
     assert jumps.loc["short2_rise", "f1_hz"] == pytest.approx(318.0, abs=1.5)
     assert jumps.loc["shorta_rise", "f1_hz"] == pytest.approx(668.0, abs=1.5)
     # shape "2": the fall leaves the upper branch (> 400 Hz) and drops to F1

@@ -22,7 +22,14 @@ import pytest
 
 from modallock.stats.data import read_glides
 from modallock.stats.mixed import (
-    ADDITIVE, coded, fit_mixed, gls_covariance, lme_table, model_selection, nlme_df, profile_loglik,
+    ADDITIVE,
+    coded,
+    fit_mixed,
+    gls_covariance,
+    lme_table,
+    model_selection,
+    nlme_df,
+    profile_loglik,
     profile_maximum,
 )
 
@@ -76,7 +83,9 @@ def test_model_selection_matches_nlme_ml(rows, ref):
         assert r.reml_logLik == pytest.approx(ref["reml_logLik", r.model, ""], abs=1e-5)
     two = table.set_index("model").loc["two-way"]
     assert two["lrt_df"] == 3
-    assert two["lrt_statistic"] == pytest.approx(2 * (ref["ml_logLik", "two-way", ""] - ref["ml_logLik", "additive", ""]), abs=1e-4)
+    assert two["lrt_statistic"] == pytest.approx(
+        2 * (ref["ml_logLik", "two-way", ""] - ref["ml_logLik", "additive", ""]), abs=1e-4
+    )
     # nothing significant in the fixture: the additive model is chosen, and named
     assert table.loc[table["chosen"], "model"].tolist() == ["additive"]
     assert "chosen: additive" in table.loc[table["chosen"], "note"].iloc[0]
@@ -88,8 +97,11 @@ def test_between_subject_term_gets_nlme_df(rows, ref):
     formula = ADDITIVE + " + group"
     fit = fit_mixed(data, formula, True, OPTIMIZERS, TOL)
     df = nlme_df(data, fit)
-    se = np.sqrt(np.diag(gls_covariance(fit.theta, fit.result.model.endog, fit.result.model.exog,
-                                        np.asarray(data["subject"]), True)))
+    se = np.sqrt(
+        np.diag(
+            gls_covariance(fit.theta, fit.result.model.endog, fit.result.model.exog, np.asarray(data["subject"]), True)
+        )
+    )
     terms = ["intercept", "vowel", "direction", "speed", "group"]
     for k, term in enumerate(terms):
         assert df.iloc[k] == ref["df", "between", term]
@@ -106,8 +118,15 @@ def _cohort(seed: int) -> pd.DataFrame:
         b = rng.normal(0, 0.02)
         for _ in range(100):
             v, d, sp = rng.integers(0, 2, 3)
-            rows.append(dict(subject=f"S{s}", vowel=float(v), direction=float(d), speed=float(sp),
-                             dr=1 / 3 + b - 0.017 * v + rng.normal(0, 0.098)))
+            rows.append(
+                dict(
+                    subject=f"S{s}",
+                    vowel=float(v),
+                    direction=float(d),
+                    speed=float(sp),
+                    dr=1 / 3 + b - 0.017 * v + rng.normal(0, 0.098),
+                )
+            )
     return pd.DataFrame(rows)
 
 
@@ -138,8 +157,11 @@ def test_a_fit_that_fails_the_check_is_marked_in_table2(rows, tmp_path):
     from modallock.stats.stage import run_mixed
 
     glides = DATA / "glides_fixture.csv"
-    cfg = {"min_subjects": 2, "lme": {"optimizers": OPTIMIZERS, "loglik_tolerance": -1.0},
-           "model_selection": {"alpha": 0.05}}
+    cfg = {
+        "min_subjects": 2,
+        "lme": {"optimizers": OPTIMIZERS, "loglik_tolerance": -1.0},
+        "model_selection": {"alpha": 0.05},
+    }
     with pytest.warns(UserWarning, match="not converged"):
         run_mixed(glides, tmp_path / "lme.csv", tmp_path / "sel.csv", tmp_path / "fit.csv", cfg)
     assert pd.read_csv(tmp_path / "lme.csv")["converged"].tolist() == [False] * 4

@@ -93,7 +93,7 @@ def test_the_rendered_token_is_the_documented_pattern():
     f0 = jump_pattern_f0(t, 300.0, 100.0, 1.0, (100.0, 800.0), "rise")
     jump = int(np.argmax(np.diff(f0)))
     assert f0[jump] == pytest.approx(200.0, rel=1e-3) and f0[jump + 1] == 300.0  # from F - 100 up to F
-    assert np.all(f0[jump + 1:] >= 300.0 - 1e-9) and np.all(np.diff(f0) >= 0)
+    assert np.all(f0[jump + 1 :] >= 300.0 - 1e-9) and np.all(np.diff(f0) >= 0)
     fall = jump_pattern_f0(t, 300.0, 100.0, 1.0, (100.0, 800.0), "fall")
     np.testing.assert_allclose(fall, f0[::-1], rtol=1e-9)  # the fall is the rise time-reversed
 

@@ -38,10 +38,25 @@ def cohort(seed: int, perturb_i: bool, n_subjects: int = 8, repeats: int = 12) -
                 else:
                     base = 1 / 3
                 dr = float(np.clip(base + offset + rng.normal(0, NOISE_SD), 0, 1))
-                rows.append(dict(subject=f"S{s + 1:02d}", trial=trial, vowel=vowel, direction=direction,
-                                 speed=speed, full="True", excluded="False", exclusion_reason="",
-                                 qualified="True", included="True", t_A=np.nan, t_B=np.nan, t_a=np.nan,
-                                 t_b=np.nan, dr=dr))
+                rows.append(
+                    dict(
+                        subject=f"S{s + 1:02d}",
+                        trial=trial,
+                        vowel=vowel,
+                        direction=direction,
+                        speed=speed,
+                        full="True",
+                        excluded="False",
+                        exclusion_reason="",
+                        qualified="True",
+                        included="True",
+                        t_A=np.nan,
+                        t_B=np.nan,
+                        t_a=np.nan,
+                        t_b=np.nan,
+                        dr=dr,
+                    )
+                )
     return analysis_rows(check_glides(pd.DataFrame(rows)))
 
 

@@ -37,8 +37,16 @@ def _dr(rows, **where):
 
 def test_rows_and_order(tests):
     assert list(tests.index) == [
-        "H1 fast fall", "H1 fast rise", "H1 slow fall", "H1 slow rise", "H1 pooled",
-        "H2 fast fall [i]", "H2 fast rise [i]", "H2 slow fall [i]", "H2 slow rise [i]", "H2 pooled [i]",
+        "H1 fast fall",
+        "H1 fast rise",
+        "H1 slow fall",
+        "H1 slow rise",
+        "H1 pooled",
+        "H2 fast fall [i]",
+        "H2 fast rise [i]",
+        "H2 slow fall [i]",
+        "H2 slow rise [i]",
+        "H2 pooled [i]",
         "H2 pooled [a]",
     ]
 
@@ -107,7 +115,9 @@ def test_paper_scale_power():
 
 def test_small_cell_is_reported_not_tested(rows):
     few = rows[~((rows["speed"] == "fast") & (rows["direction"] == "fall") & (rows["vowel"] == "i"))]
-    few = pd.concat([few, rows[(rows["speed"] == "fast") & (rows["direction"] == "fall") & (rows["vowel"] == "i")].head(1)])
+    few = pd.concat(
+        [few, rows[(rows["speed"] == "fast") & (rows["direction"] == "fall") & (rows["vowel"] == "i")].head(1)]
+    )
     t = hypothesis_tests(few, THIRD, 0.01, 0.05, 0.8).set_index("test")
     assert np.isnan(t.loc["H1 fast fall", "p_value"]) and "fewer than 2" in t.loc["H1 fast fall", "note"]
     assert np.isfinite(t.loc["H1 fast rise", "p_value"])
@@ -116,8 +126,18 @@ def test_small_cell_is_reported_not_tested(rows):
 def test_table1_matches_pandas(rows):
     table = table1(rows)
     assert len(table) == 10
-    expected = ["Fast fall [ɑ]", "Fast fall [i]", "Fast rise [ɑ]", "Fast rise [i]",
-                "Slow fall [ɑ]", "Slow fall [i]", "Slow rise [ɑ]", "Slow rise [i]", "All [i]", "All [ɑ]"]
+    expected = [
+        "Fast fall [ɑ]",
+        "Fast fall [i]",
+        "Fast rise [ɑ]",
+        "Fast rise [i]",
+        "Slow fall [ɑ]",
+        "Slow fall [i]",
+        "Slow rise [ɑ]",
+        "Slow rise [i]",
+        "All [i]",
+        "All [ɑ]",
+    ]
     assert list(table["condition"]) == expected
     for cond, r in zip(CONDITIONS, table.itertuples()):
         x = _dr(rows, speed=cond.speed, direction=cond.direction, vowel=cond.vowel)

@@ -17,9 +17,15 @@ DATA = Path(__file__).parent / "data"
 STATS_RULES = ["stats_table1", "stats_ttests", "stats_lme"]
 MC_RULES = ["montecarlo_dr", "montecarlo_sweep"]
 TARGETS = [
-    "results/stats/table1.csv", "results/stats/table1.md", "results/stats/ttests.csv", "results/stats/lme.csv",
-    "results/stats/model_selection.csv", "results/stats/lme_fit.csv",
-    "results/montecarlo/dr_jump.csv", "results/montecarlo/dr_sweep.csv", "results/montecarlo/dr_sweep.png",
+    "results/stats/table1.csv",
+    "results/stats/table1.md",
+    "results/stats/ttests.csv",
+    "results/stats/lme.csv",
+    "results/stats/model_selection.csv",
+    "results/stats/lme_fit.csv",
+    "results/montecarlo/dr_jump.csv",
+    "results/montecarlo/dr_sweep.csv",
+    "results/montecarlo/dr_sweep.png",
 ]
 SMALL_MC = {"montecarlo": {"n_tokens": 20000, "sweep": {"n_tokens": 2000, "mu_step_hz": 50.0}}}
 

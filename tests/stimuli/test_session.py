@@ -14,7 +14,9 @@ def parts(config):
     fs = stim["sample_rate_hz"]
     cues = {(v, d): cue(v, d, stim).astype(np.float32) for v in ("a", "i") for d in ("rise", "fall")}
     glides = {
-        (d, s): reference_glide(GlideSpec.from_config(stim, d, s), fs, stim["amplitude"], stim["glide"]["ramp_s"]).astype(np.float32)
+        (d, s): reference_glide(
+            GlideSpec.from_config(stim, d, s), fs, stim["amplitude"], stim["glide"]["ramp_s"]
+        ).astype(np.float32)
         for d in ("rise", "fall")
         for s in ("fast", "slow")
     }
@@ -38,9 +40,13 @@ def test_schedule_places_every_glide_where_the_playback_has_it(parts, config):
         np.testing.assert_array_equal(audio[start : start + len(glide)], glide)
         cue_start = start - n_samples(cue_s, fs)
         np.testing.assert_array_equal(audio[cue_start:start], cues[(row.vowel, row.direction)])
-        expected += GlideSpec.from_config(stim, row.direction, row.speed).total_s + session_cfg["inter_trial_pause_s"] + cue_s
+        expected += (
+            GlideSpec.from_config(stim, row.direction, row.speed).total_s + session_cfg["inter_trial_pause_s"] + cue_s
+        )
     last = plan.iloc[-1]
-    end = round(last.glide_onset_s * fs) + n_samples(GlideSpec.from_config(stim, last.direction, last.speed).total_s, fs)
+    end = round(last.glide_onset_s * fs) + n_samples(
+        GlideSpec.from_config(stim, last.direction, last.speed).total_s, fs
+    )
     assert len(audio) == end + n_samples(session_cfg["inter_trial_pause_s"], fs)
 
 

@@ -28,7 +28,9 @@ def test_stimuli_stage_makes_its_files_then_nothing_then_only_what_changed(tiny)
     for subject, trials in (("T01", t01), ("T02", t02)):
         schedule = pd.read_csv(root / f"stimuli/sessions/{subject}.csv")
         assert list(schedule.columns) == ["trial", "vowel", "direction", "speed", "glide_onset_s"]
-        assert schedule[["trial", "vowel", "direction", "speed"]].equals(trials[["trial", "vowel", "direction", "speed"]])
+        assert schedule[["trial", "vowel", "direction", "speed"]].equals(
+            trials[["trial", "vowel", "direction", "speed"]]
+        )
         info = sf.info(root / f"stimuli/sessions/{subject}.wav")
         last = schedule.iloc[-1]
         glide_s = 0.5 + (1.5 if last.speed == "fast" else 3.0)
@@ -47,8 +49,13 @@ def test_stimuli_stage_makes_its_files_then_nothing_then_only_what_changed(tiny)
 
     # a new subject makes only that subject's list and session (and updates the trial-list summary)
     wf.update_config({"stimuli": {"glide": {"ramp_s": 0.01}}})
-    wf.write_subjects([{"subject_id": "T01", "n_blocks": 1}, {"subject_id": "T02", "n_blocks": 2, "seed": 5},
-                       {"subject_id": "T03", "n_blocks": 1}])
+    wf.write_subjects(
+        [
+            {"subject_id": "T01", "n_blocks": 1},
+            {"subject_id": "T02", "n_blocks": 2, "seed": 5},
+            {"subject_id": "T03", "n_blocks": 1},
+        ]
+    )
     planned = wf.planned_jobs("stage_stimuli")
     assert planned == {"trial_list": 1, "session_playback": 1, "stimuli_figures": 1, "stage_stimuli": 1}
 

@@ -10,8 +10,8 @@ import soundfile as sf
 
 from modallock.stimuli.session import SCHEDULE_COLUMNS, cue_duration_s, schedule, schedule_samples
 from modallock.stimuli.sounds import GlideSpec
-from modallock.synthetic import write_subject
 from modallock.stimuli.trials import make_trial_list
+from modallock.synthetic import write_subject
 
 FILES = ("session.wav", "trials.csv", "truth.csv", "truth_trials.csv", "subject.json")
 

@@ -8,9 +8,9 @@ import pytest
 
 from modallock.dr import critical_frequencies, duration_ratio, is_full
 from modallock.stimuli.sounds import GlideSpec
+from modallock.stimuli.trials import make_trial_list
 from modallock.synthetic import FAILURE_KINDS, subject_pitch
 from modallock.synthetic.voice import modal_locking, soft_limit, time_warp
-from modallock.stimuli.trials import make_trial_list
 
 F_A, F_a, F_b, F_B = critical_frequencies()
 
@@ -116,16 +116,21 @@ def _glides(config, profile, n_blocks=2, seed=11):
         f, t = p.f0_hz[voiced], p.time_s[voiced]
         ref = spec.f0_hz(t)
         lo, hi = np.percentile(f, [5, 95])
-        rows.append({
-            **p.info,
-            "range_oct": np.log2(hi / lo),
-            "median_ratio": float(np.median(f / ref)),
-            "corr": float(np.corrcoef(np.log2(f), np.log2(ref))[0, 1]) if np.std(f) > 0 else 0.0,
-            "min_hz": f.min(), "max_hz": f.max(),
-            "full": is_full(p.f0_hz),
-            "dr": duration_ratio(p.time_s, p.f0_hz).dr,
-            "voice_start": t[0], "voice_end": t[-1], "total_s": spec.total_s,
-        })
+        rows.append(
+            {
+                **p.info,
+                "range_oct": np.log2(hi / lo),
+                "median_ratio": float(np.median(f / ref)),
+                "corr": float(np.corrcoef(np.log2(f), np.log2(ref))[0, 1]) if np.std(f) > 0 else 0.0,
+                "min_hz": f.min(),
+                "max_hz": f.max(),
+                "full": is_full(p.f0_hz),
+                "dr": duration_ratio(p.time_s, p.f0_hz).dr,
+                "voice_start": t[0],
+                "voice_end": t[-1],
+                "total_s": spec.total_s,
+            }
+        )
     return pd.DataFrame(rows)
 
 

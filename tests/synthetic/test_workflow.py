@@ -28,8 +28,9 @@ def test_stage_synthetic_makes_every_virtual_subject_and_reruns_only_on_change(w
         folder = out / subject
         assert sorted(p.name for p in folder.iterdir()) == sorted(FILES)
         trial_list = pd.read_csv(wf.root / "stimuli" / "trial_lists" / f"{subject}.csv")
-        pd.testing.assert_frame_equal(pd.read_csv(folder / "trials.csv"),
-                                      schedule(trial_list, config["stimuli"], config["session"]))
+        pd.testing.assert_frame_equal(
+            pd.read_csv(folder / "trials.csv"), schedule(trial_list, config["stimuli"], config["session"])
+        )
         info = sf.info(folder / "session.wav")
         assert (info.samplerate, info.channels, info.subtype) == (config["synthetic"]["sample_rate_hz"], 1, "PCM_16")
         assert (wf.root / "logs" / "synthetic" / f"{subject}.log").read_text().count("profile") == 1

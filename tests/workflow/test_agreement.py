@@ -29,11 +29,30 @@ def test_paper_se_adds_the_rounding_only_where_it_matters():
 
 
 def _table1(means):
-    rows = [{"condition": c.label, "speed": c.speed, "direction": c.direction, "vowel": c.vowel,
-             "mean": means.get(c.label, 0.33), "sd": 0.1, "n": 100} for c in CONDITIONS]
-    rows += [{"condition": "All [i]", "speed": "all", "direction": "all", "vowel": "i", "mean": 0.32, "sd": 0.1, "n": 400},
-             {"condition": "All [ɑ]", "speed": "all", "direction": "all", "vowel": "a", "mean": float("nan"),
-              "sd": 0.1, "n": 0}]
+    rows = [
+        {
+            "condition": c.label,
+            "speed": c.speed,
+            "direction": c.direction,
+            "vowel": c.vowel,
+            "mean": means.get(c.label, 0.33),
+            "sd": 0.1,
+            "n": 100,
+        }
+        for c in CONDITIONS
+    ]
+    rows += [
+        {"condition": "All [i]", "speed": "all", "direction": "all", "vowel": "i", "mean": 0.32, "sd": 0.1, "n": 400},
+        {
+            "condition": "All [ɑ]",
+            "speed": "all",
+            "direction": "all",
+            "vowel": "a",
+            "mean": float("nan"),
+            "sd": 0.1,
+            "n": 0,
+        },
+    ]
     return pd.DataFrame(rows)
 
 
@@ -55,9 +74,14 @@ def test_table1_verdicts_at_the_threshold():
 
 
 def test_ttests_a_number_and_a_bound():
-    project = pd.DataFrame({"test": ["H1 fast rise", "H1 pooled", "H2 fast rise [i]", "H2 pooled [i]", "H2 pooled [a]"],
-                            "statistic": [-1.8, -2.5, -0.19, -2.7, 0.5], "df": [210.0, 850.0, 107, 426, 428],
-                            "p_value": [0.04, 0.006, 0.42, 0.004, 0.6]})
+    project = pd.DataFrame(
+        {
+            "test": ["H1 fast rise", "H1 pooled", "H2 fast rise [i]", "H2 pooled [i]", "H2 pooled [a]"],
+            "statistic": [-1.8, -2.5, -0.19, -2.7, 0.5],
+            "df": [210.0, 850.0, 107, 426, 428],
+            "p_value": [0.04, 0.006, 0.42, 0.004, 0.6],
+        }
+    )
     out = compare_ttests(project, 2.0).set_index("test")
     # H2 fast rise [i]: (-0.19 - (-3.1)) / sqrt(107/105 + 0.1²/12) = 2.88
     assert out.loc["H2 fast rise [i]", "z"] == pytest.approx(2.88, abs=0.01)
@@ -70,8 +94,16 @@ def test_ttests_a_number_and_a_bound():
 
 
 def test_table2_and_montecarlo_in_units_of_the_papers_se():
-    lme = pd.DataFrame({"term": ["intercept", "vowel", "direction", "speed"], "estimate": [0.338, -0.016, 0.005, -0.012],
-                        "std_error": [0.01] * 4, "df": [845] * 4, "t_value": [34, -2, 0, 0], "p_value": [0, 0.02, 1, 1]})
+    lme = pd.DataFrame(
+        {
+            "term": ["intercept", "vowel", "direction", "speed"],
+            "estimate": [0.338, -0.016, 0.005, -0.012],
+            "std_error": [0.01] * 4,
+            "df": [845] * 4,
+            "t_value": [34, -2, 0, 0],
+            "p_value": [0, 0.02, 1, 1],
+        }
+    )
     t2 = compare_table2(lme, 2.0).set_index("term")
     se = math.sqrt(0.007**2 + 0.001**2 / 12)
     assert t2.loc["vowel", "z"] == pytest.approx(0.001 / se, abs=0.01) and t2.loc["vowel", "verdict"] == ag.WITHIN
@@ -79,9 +111,19 @@ def test_table2_and_montecarlo_in_units_of_the_papers_se():
     # -0.010 against +0.004 is 1.998 SE away: within, the verdict from z before its rounding
     lme.loc[3, "estimate"] = -0.010
     assert compare_table2(lme, 2.0).set_index("term").loc["speed", "verdict"] == ag.WITHIN
-    mc = pd.DataFrame({"mu_hz": [250, 300, 350, 600], "sigma_hz": 50, "jump_hz": 100, "n": 10,
-                       "mean_dr": [0.3545, 0.310, 0.240, 0.333], "sd_dr": [0.270, 0.325, 0.270, 0.002]})
+    mc = pd.DataFrame(
+        {
+            "mu_hz": [250, 300, 350, 600],
+            "sigma_hz": 50,
+            "jump_hz": 100,
+            "n": 10,
+            "mean_dr": [0.3545, 0.310, 0.240, 0.333],
+            "sd_dr": [0.270, 0.325, 0.270, 0.002],
+        }
+    )
     out = compare_montecarlo(mc, 2.0)
-    assert out.loc[0, "mean_z"] == pytest.approx(0.0005 / 3.951e-4, abs=0.01) and out.loc[0, "mean_verdict"] == ag.WITHIN
+    assert (
+        out.loc[0, "mean_z"] == pytest.approx(0.0005 / 3.951e-4, abs=0.01) and out.loc[0, "mean_verdict"] == ag.WITHIN
+    )
     assert out.loc[1, "mean_verdict"] == ag.OUTSIDE  # 0.002 off: five of the paper's SEs
     assert (out["sd_verdict"] == ag.WITHIN).all()

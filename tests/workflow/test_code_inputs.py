@@ -23,8 +23,9 @@ def modulefinder_files(script: Path, src: Path = SRC) -> set[str]:
     independent reading of the byte code, every import statement, lazy ones included)."""
     finder = modulefinder.ModuleFinder(path=[str(src)])
     finder.run_script(str(script))
-    return {str(Path(m.__file__)) for name, m in finder.modules.items()
-            if name.split(".")[0] == "modallock" and m.__file__}
+    return {
+        str(Path(m.__file__)) for name, m in finder.modules.items() if name.split(".")[0] == "modallock" and m.__file__
+    }
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.stem)
@@ -44,13 +45,13 @@ def test_closure_refuses_a_folder_without_the_package(tmp_path):
 # A small package with each kind of lazy import: the closure must name exactly the modules
 # that Python itself loads when the script runs.
 FAKE_PACKAGE = {
-    "__init__.py": '''
+    "__init__.py": """
         def __getattr__(name):
             if name == "Heavy":
                 from .heavy import Heavy
                 return Heavy
             raise AttributeError(name)
-    ''',
+    """,
     "heavy.py": "class Heavy:\n    pass\n",
     "a.py": "A = 1\n",
     "b.py": "B = 1\n",
@@ -58,7 +59,7 @@ FAKE_PACKAGE = {
     "d.py": "def d():\n    from . import e\n    return e.E\n",
     "e.py": "E = 1\n",
     "star.py": "from .d import *\n",
-    "stage.py": '''
+    "stage.py": """
         import logging
         from .d import d
 
@@ -78,7 +79,7 @@ FAKE_PACKAGE = {
             def go(self):
                 from .e import E
                 return E
-    ''',
+    """,
 }
 SCRIPTS_AND_LOADED = {
     "from modallock.stage import run_one\nrun_one()\n": {"__init__", "stage", "a", "c", "d", "e"},
@@ -103,22 +104,25 @@ def fake_src(tmp_path):
 def test_closure_follows_lazy_imports_only_from_reachable_functions(fake_src, code):
     script = fake_src.parent / "script.py"
     script.write_text(code)
-    closure = {Path(f).stem if Path(f).name != "__init__.py" else "__init__"
-               for f in import_closure(str(script), str(fake_src))}
+    closure = {
+        Path(f).stem if Path(f).name != "__init__.py" else "__init__"
+        for f in import_closure(str(script), str(fake_src))
+    }
     if code.startswith("import modallock.stage"):
         # a whole module imported: which of its functions run is not known, all are followed
         assert closure == SCRIPTS_AND_LOADED[code]
         return
     # what Python loads when it runs the script (the e of Step.go never runs here)
     probe = code + "import json, sys\nprint(json.dumps(sorted(m for m in sys.modules if m.startswith('modallock'))))\n"
-    out = subprocess.run([sys.executable, "-c", probe], env={"PYTHONPATH": str(fake_src)}, capture_output=True,
-                         text=True, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-c", probe], env={"PYTHONPATH": str(fake_src)}, capture_output=True, text=True, check=True
+    ).stdout
     loaded = {m.split(".", 1)[1] if "." in m else "__init__" for m in json.loads(out)}
     assert loaded == SCRIPTS_AND_LOADED[code]
     assert closure == loaded
 
 
-PROBE = '''
+PROBE = """
 include: "Snakefile"
 import json
 from pathlib import Path
@@ -129,7 +133,7 @@ for _rule in workflow.rules:
     _script = str(Path(_rule.basedir, _rule.script).resolve()) if _rule.script else None
     _found[_rule.name] = {"script": _script, "code": _code}
 Path("parsed_rules.json").write_text(json.dumps(_found))
-'''
+"""
 
 
 @pytest.fixture(scope="module")
@@ -152,8 +156,11 @@ NOT_YET_RENAMED: set[str] = set()
 @pytest.mark.workflow  # parsed_rules runs snakemake --list-rules
 def test_every_script_is_named_after_its_rule(parsed_rules):
     _, rules = parsed_rules
-    misnamed = {name: Path(r["script"]).name for name, r in rules.items()
-                if r["script"] and Path(r["script"]).stem != name and name not in NOT_YET_RENAMED}
+    misnamed = {
+        name: Path(r["script"]).name
+        for name, r in rules.items()
+        if r["script"] and Path(r["script"]).stem != name and name not in NOT_YET_RENAMED
+    }
     assert not misnamed, f"name each script after its rule: {misnamed}"
 
 
@@ -184,12 +191,26 @@ def test_editing_any_module_reruns_exactly_the_rules_whose_scripts_import_it(par
         used |= rerun and {module}
     # every module is run by some rule, but the parse-time helpers, the acceptance measures
     # that only perf/ and the tests run, and the report's browser check (tests, docs)
-    not_run_by_rules = {SRC / "modallock" / name for name in ("codeinputs.py", "sheets.py", "config.py", "locks.py", "cluster.py", "reproduce.py",
-                                                             "reportfile.py",
-                                                             "analysis/accuracy.py", "insilico/accuracy.py", "formants/accuracy.py",
-                                                             "synthetic/lab.py", "simulator/acceptance.py",
-                                                             "simulator/threshold.py", "simulator/locking.py",
-                                                             "report/browser.py")}
+    not_run_by_rules = {
+        SRC / "modallock" / name
+        for name in (
+            "codeinputs.py",
+            "sheets.py",
+            "config.py",
+            "locks.py",
+            "cluster.py",
+            "reproduce.py",
+            "reportfile.py",
+            "analysis/accuracy.py",
+            "insilico/accuracy.py",
+            "formants/accuracy.py",
+            "synthetic/lab.py",
+            "simulator/acceptance.py",
+            "simulator/threshold.py",
+            "simulator/locking.py",
+            "report/browser.py",
+        )
+    }
     unused = set(MODULES) - used - not_run_by_rules
     assert not unused, f"modules no rule's script imports: {sorted(str(m.relative_to(SRC)) for m in unused)}"
 
@@ -212,9 +233,11 @@ def test_editing_design_or_sounds_reruns_exactly_the_rules_whose_scripts_import_
     for module in (wf.package / "design.py", wf.package / "stimuli" / "sounds.py"):
         module.write_text(module.read_text() + "\n# an edit\n")
         planned = set(wf.planned_jobs("stage_stimuli")) - {"stage_stimuli"}
-        expected = {rule for rule in stage1
-                    if str(module) in import_closure(str(wf.root / "workflow/scripts" / f"{rule}.py"),
-                                                     str(wf.root / "src"))}
+        expected = {
+            rule
+            for rule in stage1
+            if str(module) in import_closure(str(wf.root / "workflow/scripts" / f"{rule}.py"), str(wf.root / "src"))
+        }
         # a rule reruns when its own code changed or an input it reads was remade
         assert expected and expected <= planned <= expected | downstream, module
         if module.name == "sounds.py":

@@ -80,7 +80,17 @@ def test_the_shipped_lock_pins_python_praat_and_the_report_extra():
 
     python, pins = read_lock(PROJECT / "requirements" / "lock.txt")
     assert python and python.count(".") == 2
-    for name in ("praat-parselmouth", "numpy", "scipy", "pandas", "statsmodels", "numba", "snakemake", "pygments",
-                 "pytest", "snakefmt"):
+    for name in (
+        "praat-parselmouth",
+        "numpy",
+        "scipy",
+        "pandas",
+        "statsmodels",
+        "numba",
+        "snakemake",
+        "pygments",
+        "pytest",
+        "snakefmt",
+    ):
         assert name in pins, name
     assert "modallock" not in pins

@@ -18,8 +18,15 @@ def test_paper_values_match_the_paper_text():
 
 def test_compare_table1_aligns_conditions_in_the_paper_order():
     rows = [
-        {"condition": f"{c.speed} {c.direction} {c.vowel}", "speed": c.speed, "direction": c.direction,
-         "vowel": c.vowel, "mean": 0.3 + 0.001 * k, "sd": 0.1, "n": 100 + k}
+        {
+            "condition": f"{c.speed} {c.direction} {c.vowel}",
+            "speed": c.speed,
+            "direction": c.direction,
+            "vowel": c.vowel,
+            "mean": 0.3 + 0.001 * k,
+            "sd": 0.1,
+            "n": 100 + k,
+        }
         for k, c in enumerate(CONDITIONS)
     ] + [
         {"condition": "All [i]", "speed": "all", "direction": "all", "vowel": "i", "mean": 0.31, "sd": 0.1, "n": 400},
@@ -33,11 +40,27 @@ def test_compare_table1_aligns_conditions_in_the_paper_order():
 
 
 def test_compare_table2_and_montecarlo():
-    lme = pd.DataFrame({"term": ["intercept", "vowel", "direction", "speed"], "estimate": [0.34, -0.02, 0.0, 0.0],
-                        "std_error": [0.01] * 4, "df": [845] * 4, "t_value": [34, -2, 0, 0], "p_value": [0, 0.02, 1, 1]})
+    lme = pd.DataFrame(
+        {
+            "term": ["intercept", "vowel", "direction", "speed"],
+            "estimate": [0.34, -0.02, 0.0, 0.0],
+            "std_error": [0.01] * 4,
+            "df": [845] * 4,
+            "t_value": [34, -2, 0, 0],
+            "p_value": [0, 0.02, 1, 1],
+        }
+    )
     t2 = compare_table2(lme, 2.0)
     assert t2.loc[1, "paper_estimate"] == -0.017 and t2.loc[1, "project_estimate"] == -0.02
-    mc = pd.DataFrame({"mu_hz": [250, 300, 350, 600], "sigma_hz": 50, "jump_hz": 100, "n": 10,
-                       "mean_dr": [0.35, 0.31, 0.24, 0.333], "sd_dr": [0.27, 0.325, 0.27, 0.002]})
+    mc = pd.DataFrame(
+        {
+            "mu_hz": [250, 300, 350, 600],
+            "sigma_hz": 50,
+            "jump_hz": 100,
+            "n": 10,
+            "mean_dr": [0.35, 0.31, 0.24, 0.333],
+            "sd_dr": [0.27, 0.325, 0.27, 0.002],
+        }
+    )
     out = compare_montecarlo(mc, 2.0)
     assert out["max_abs_diff"].tolist() == pytest.approx([0.004, 0.002, 0.0, 0.0])

@@ -34,7 +34,12 @@ def test_parse_time_imports_load_no_heavy_library(rule_file):
         + "".join(f"import {m}\n" for m in modules)
         + "print(json.dumps(sorted(set(sys.modules) - before)))\n"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                         env={"PYTHONPATH": str(PROJECT / "src"), "PATH": "/usr/bin:/bin"}).stdout
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={"PYTHONPATH": str(PROJECT / "src"), "PATH": "/usr/bin:/bin"},
+    ).stdout
     loaded = {m.split(".")[0] for m in json.loads(out)}
     assert not loaded & set(HEAVY), f"{rule_file.name}: {sorted(loaded & set(HEAVY))}"

@@ -36,8 +36,12 @@ def tiny_pipeline(wf):
     wf.update_config(
         {
             "stimuli": {"sample_rate_hz": 16000},
-            "simulator": {"calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2}, "settle_s": 0.2,
-                          "predicted_vowels": ["a", "i"], "population": {"n_draws": 2}},
+            "simulator": {
+                "calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2},
+                "settle_s": 0.2,
+                "predicted_vowels": ["a", "i"],
+                "population": {"n_draws": 2},
+            },
             "montecarlo": {"n_tokens": 20000},
             "report": {"locking_sketch": {"rise": "short_rise", "fall": "short_fall"}},
         }
@@ -50,7 +54,11 @@ def tiny_pipeline(wf):
 
 
 def tree_digest(folder):
-    return {p.relative_to(folder): hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.rglob("*")) if p.is_file()}
+    return {
+        p.relative_to(folder): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
 
 
 @pytest.fixture(scope="module")
@@ -82,8 +90,14 @@ def test_the_report_opens_in_a_browser_with_the_headline_table(built, tmp_path):
     sections = [r for r in rows if r["attrs"].get("class") == "section"]
     assert len(sections) == expected["section"].nunique() and len(rows) == 1 + len(sections) + len(data)
     names = set(expected["quantity"])
-    assert {"all [i] glides", "all [ɑ] glides", "vowel effect ([i] − [ɑ])", "H2 fast rise [i] (one-sample vs 1/3)",
-            "H2 pooled [ɑ] (one-sample vs 1/3)", "E[DR], μ = 250 Hz"} <= names
+    assert {
+        "all [i] glides",
+        "all [ɑ] glides",
+        "vowel effect ([i] − [ɑ])",
+        "H2 fast rise [i] (one-sample vs 1/3)",
+        "H2 pooled [ɑ] (one-sample vs 1/3)",
+        "E[DR], μ = 250 Hz",
+    } <= names
     vowel = next(r for r in data if r["cells"][0] == "vowel effect ([i] − [ɑ])")
     assert vowel["cells"][1] == "−0.017" and vowel["cells"][4] in {"within sampling error", "outside sampling error"}
     sources = {s.split("“")[1].split("”")[0] for s in expected["section"] if s.startswith("Simulator")}
@@ -110,7 +124,9 @@ def test_whole_pipeline_report_noop_and_new_subject(built):
     assert comparison["paper_n"].iloc[0] == 106 and comparison["project_n"].iloc[:8].sum() == glides["included"].sum()
     assert (root / "results/figures/report/locking_sketch.png").stat().st_size > 10_000
     provenance = json.loads((root / "results/provenance.json").read_text())
-    assert provenance["versions"]["praat"] and provenance["versions"]["numba"] and len(provenance["config_sha256"]) == 64
+    assert (
+        provenance["versions"]["praat"] and provenance["versions"]["numba"] and len(provenance["config_sha256"]) == 64
+    )
     assert set(provenance["differs_from_lock"]) == {"lock", "python", "packages"}
 
     # the report: one self-contained HTML file with every stage's category
@@ -119,8 +135,15 @@ def test_whole_pipeline_report_noop_and_new_subject(built):
         assert category in html, category
     # the landing text holds the headline table, and every CSV of the report has its HTML table
     assert "headline-table" in html and "The data are NOT the paper" in html
-    for name in ("table1_vs_paper", "ttests_vs_paper", "montecarlo_vs_paper", "physics", "subjects", "lock_table1",
-                 "lock_lme"):
+    for name in (
+        "table1_vs_paper",
+        "ttests_vs_paper",
+        "montecarlo_vs_paper",
+        "physics",
+        "subjects",
+        "lock_table1",
+        "lock_lme",
+    ):
         assert (root / f"results/report/tables/{name}.html").stat().st_size > 500, name
     # one legible page per subject and condition (8 conditions), and her F1 from the glides
     assert len(list((root / "results/figures/glides/v1").glob("*.png"))) == 8
@@ -134,13 +157,27 @@ def test_whole_pipeline_report_noop_and_new_subject(built):
     wf.update_config({"formants": {"floor_margin_db": 15.0}})
     planned = set(wf.planned_jobs())
     assert {"formants_subject", "formants_locking", "glide_figure", "report_tables"} <= planned
-    assert not {"analyse_subject", "analysis_aggregate", "stats_table1", "stats_lme", "stats_ttests",
-                "paper_comparison", "report_headline", "report_figures"} & planned
+    assert (
+        not {
+            "analyse_subject",
+            "analysis_aggregate",
+            "stats_table1",
+            "stats_lme",
+            "stats_ttests",
+            "paper_comparison",
+            "report_headline",
+            "report_figures",
+        }
+        & planned
+    )
     wf.config_path.write_text(config_before)
 
     # a new subject: her recording dropped into recordings/ is analysed alone, the aggregates follow
-    shutil.copytree(root / "results/synthetic/recordings/v1", root / "recordings/new1",
-                    ignore=shutil.ignore_patterns("truth*", "subject.json"))
+    shutil.copytree(
+        root / "results/synthetic/recordings/v1",
+        root / "recordings/new1",
+        ignore=shutil.ignore_patterns("truth*", "subject.json"),
+    )
     before = tree_digest(root / "recordings")
     planned = wf.planned_jobs()
     assert planned.get("analyse_subject") == 1 and planned.get("formants_subject") == 1

@@ -3,7 +3,6 @@
 import math
 
 import numpy as np
-
 import pandas as pd
 import pytest
 
@@ -20,11 +19,39 @@ DECIMALS = load_config(PROJECT / "config" / "config.yaml")["report"]["decimals"]
 def test_units_and_kinds_from_the_column_names():
     assert header("jump_from_hz") == "jump from (Hz)" and header("velocity_max_m_s") == "velocity max (m/s)"
     assert header("lock_duration_s") == "lock duration (s)" and header("paper_mean") == "paper mean"
-    kinds = {c: column_kind(c) for c in ("p_sub_pa", "p_value", "paper_p", "project_t", "statistic", "paper_n", "df",
-                                         "mean_z", "verdict", "why", "jump_to_hz", "power_ratio", "paper_mean")}
-    assert kinds == {"p_sub_pa": "general", "p_value": "p", "paper_p": "p", "project_t": "t", "statistic": "t",
-                     "paper_n": "int", "df": "int", "mean_z": "z", "verdict": "verdict", "why": "text",
-                     "jump_to_hz": "hz", "power_ratio": "ratio", "paper_mean": "dr"}
+    kinds = {
+        c: column_kind(c)
+        for c in (
+            "p_sub_pa",
+            "p_value",
+            "paper_p",
+            "project_t",
+            "statistic",
+            "paper_n",
+            "df",
+            "mean_z",
+            "verdict",
+            "why",
+            "jump_to_hz",
+            "power_ratio",
+            "paper_mean",
+        )
+    }
+    assert kinds == {
+        "p_sub_pa": "general",
+        "p_value": "p",
+        "paper_p": "p",
+        "project_t": "t",
+        "statistic": "t",
+        "paper_n": "int",
+        "df": "int",
+        "mean_z": "z",
+        "verdict": "verdict",
+        "why": "text",
+        "jump_to_hz": "hz",
+        "power_ratio": "ratio",
+        "paper_mean": "dr",
+    }
 
 
 def test_cells_are_rounded_as_the_paper_rounds():
@@ -37,28 +64,51 @@ def test_cells_are_rounded_as_the_paper_rounds():
 
 def test_a_csv_becomes_a_self_contained_html_table(tmp_path):
     csv = tmp_path / "t.csv"
-    pd.DataFrame({"vowel": ["i", "a"], "paper_mean": [0.32, 0.337], "z": [2.5, -0.4],
-                  "verdict": [ag.OUTSIDE, ag.WITHIN]}).to_csv(csv, index=False)
+    pd.DataFrame(
+        {"vowel": ["i", "a"], "paper_mean": [0.32, 0.337], "z": [2.5, -0.4], "verdict": [ag.OUTSIDE, ag.WITHIN]}
+    ).to_csv(csv, index=False)
     page = table_page(csv, DECIMALS)
     assert page.startswith("<!doctype html>") and "<script" not in page and "http" not in page
     assert "<th>paper mean</th>" in page and "<td>[ɑ]</td>" in page and ">0.337<" in page
     assert '<td class="v-outside">outside sampling error</td>' in page and ">+2.5<" in page
-    grouped = html_table(pd.DataFrame({"part": ["A", "A", "B"], "x_hz": [1.0, 2.0, 3.0]}), DECIMALS,
-                         section_column="part")
+    grouped = html_table(
+        pd.DataFrame({"part": ["A", "A", "B"], "x_hz": [1.0, 2.0, 3.0]}), DECIMALS, section_column="part"
+    )
     assert grouped.count('class="section"') == 2 and "<th>part</th>" not in grouped
 
 
 def _jumps(source, phi_u, phi_d):
-    return [{"glide": "oe_rise", "source": source, "f1_hz": 647.0, "jump_from_hz": 492.0, "jump_to_hz": 614.0,
-             "phi_hz": phi_u, "lock_f0_hz": 640.0},
-            {"glide": "oe_fall", "source": source, "f1_hz": 647.0, "jump_from_hz": 600.0, "jump_to_hz": 420.0,
-             "phi_hz": phi_d, "lock_f0_hz": 640.0}]
+    return [
+        {
+            "glide": "oe_rise",
+            "source": source,
+            "f1_hz": 647.0,
+            "jump_from_hz": 492.0,
+            "jump_to_hz": 614.0,
+            "phi_hz": phi_u,
+            "lock_f0_hz": 640.0,
+        },
+        {
+            "glide": "oe_fall",
+            "source": source,
+            "f1_hz": 647.0,
+            "jump_from_hz": 600.0,
+            "jump_to_hz": 420.0,
+            "phi_hz": phi_d,
+            "lock_f0_hz": 640.0,
+        },
+    ]
 
 
 def test_simulator_rows_cover_every_source_in_the_table():
     jumps = pd.DataFrame(_jumps("paper", 135.0, 257.0) + _jumps("any_new_source", float("nan"), float("nan")))
-    physics = pd.DataFrame({"glide": ["oe_rise", "oe_fall"] * 2, "source": ["paper"] * 2 + ["any_new_source"] * 2,
-                            "passes": [False, False, True, True]})
+    physics = pd.DataFrame(
+        {
+            "glide": ["oe_rise", "oe_fall"] * 2,
+            "source": ["paper"] * 2 + ["any_new_source"] * 2,
+            "passes": [False, False, True, True],
+        }
+    )
     rows = pd.DataFrame(simulator_rows(jumps, physics, "oe_rise", "oe_fall", ["oe_slow_rise"], DECIMALS))
     assert [s.split("“")[1].split("”")[0] for s in dict.fromkeys(rows["section"])] == ["paper", "any_new_source"]
     paper = rows[rows["section"].str.contains("“paper”")].set_index("quantity")
@@ -73,22 +123,54 @@ def test_simulator_rows_cover_every_source_in_the_table():
 
 
 def test_the_landing_fragment_names_the_rows_outside():
-    headline = pd.DataFrame([
-        {"section": "Table 1: mean DR", "quantity": "all [i] glides", "kind": "dr", "paper": 0.320, "project": 0.3196,
-         "paper_se": 0.0047, "z": -0.1, "verdict": ag.WITHIN, "why": "", "detail": ""},
-        {"section": "Hypotheses 1 and 2: t statistic", "quantity": "one-sample vs 1/3, fast rise [i]", "kind": "t",
-         "paper": "-3.1", "project": -0.19, "paper_se": math.nan, "z": 2.88, "verdict": ag.OUTSIDE, "why": "",
-         "detail": ""},
-        {"section": "Hypotheses 1 and 2: t statistic", "quantity": "one-sample vs 1/3, all [ɑ]", "kind": "t",
-         "paper": "|t| < 0.9", "project": 0.5, "paper_se": math.nan, "z": math.nan, "verdict": ag.NOT_COMPARABLE,
-         "why": "the paper gives only the bound", "detail": ""},
-    ])
+    headline = pd.DataFrame(
+        [
+            {
+                "section": "Table 1: mean DR",
+                "quantity": "all [i] glides",
+                "kind": "dr",
+                "paper": 0.320,
+                "project": 0.3196,
+                "paper_se": 0.0047,
+                "z": -0.1,
+                "verdict": ag.WITHIN,
+                "why": "",
+                "detail": "",
+            },
+            {
+                "section": "Hypotheses 1 and 2: t statistic",
+                "quantity": "one-sample vs 1/3, fast rise [i]",
+                "kind": "t",
+                "paper": "-3.1",
+                "project": -0.19,
+                "paper_se": math.nan,
+                "z": 2.88,
+                "verdict": ag.OUTSIDE,
+                "why": "",
+                "detail": "",
+            },
+            {
+                "section": "Hypotheses 1 and 2: t statistic",
+                "quantity": "one-sample vs 1/3, all [ɑ]",
+                "kind": "t",
+                "paper": "|t| < 0.9",
+                "project": 0.5,
+                "paper_se": math.nan,
+                "z": math.nan,
+                "verdict": ag.NOT_COMPARABLE,
+                "why": "the paper gives only the bound",
+                "detail": "",
+            },
+        ]
+    )
     sentence = outside_sentence(headline, DECIMALS)
-    assert sentence == ("Outside the paper's sampling error (1 of 2 comparable numbers): one-sample vs 1/3, fast rise "
-                        "[i] (−0.19 vs the paper's −3.1, z = +2.9).")
+    assert sentence == (
+        "Outside the paper's sampling error (1 of 2 comparable numbers): one-sample vs 1/3, fast rise "
+        "[i] (−0.19 vs the paper's −3.1, z = +2.9)."
+    )
     page = headline_html(headline, "The data: test.", DECIMALS, 2.0)
     assert page.count("<tr data-verdict=") == 3 and 'id="headline-table"' in page
-    assert "1 of 2 comparable numbers are within" in page and "<td class=\"num\">|t| &lt; 0.9</td>" in page
+    assert "1 of 2 comparable numbers are within" in page and '<td class="num">|t| &lt; 0.9</td>' in page
 
 
 def test_the_cohort_sentence_says_what_the_data_are():
@@ -120,20 +202,32 @@ def test_f0_against_the_command_has_a_panel_per_source_and_peer_run(tmp_path):
     for source, f0 in (("paper", np.where(f_tilde < 500, f_tilde, 647.0)), ("a_new_source", np.full_like(t, np.nan))):
         for glide, direction in (("oe_rise", "rise"), ("oe_fall", "fall")):
             path = tmp_path / f"{source}_{glide}.csv"
-            pd.DataFrame({"glide": glide, "source": source, "direction": direction, "f_tilde_hz": f_tilde,
-                          "f0_hz": f0}).to_csv(path, index=False)
+            pd.DataFrame(
+                {"glide": glide, "source": source, "direction": direction, "f_tilde_hz": f_tilde, "f0_hz": f0}
+            ).to_csv(path, index=False)
             paths.append(path)
     jumps = tmp_path / "jumps.csv"
-    pd.DataFrame({"glide": ["oe_rise", "oe_fall"] * 2, "source": ["paper"] * 2 + ["a_new_source"] * 2,
-                  "f1_hz": 647.0}).to_csv(jumps, index=False)
+    pd.DataFrame(
+        {"glide": ["oe_rise", "oe_fall"] * 2, "source": ["paper"] * 2 + ["a_new_source"] * 2, "f1_hz": 647.0}
+    ).to_csv(jumps, index=False)
     peer = tmp_path / "shape2.csv"
-    pd.DataFrame({"glide": ["shape2_rise"] * 3 + ["shape2_fall"] * 3, "run": "shape2",
-                  "direction": ["rise"] * 3 + ["fall"] * 3, "f_tilde_hz": [150.0, 300.0, 450.0, 450.0, 300.0, 150.0],
-                  "f0_hz": [150.0, 318.0, 440.0, 450.0, 318.0, 150.0], "f1_hz": 317.5}).to_csv(peer, index=False)
+    pd.DataFrame(
+        {
+            "glide": ["shape2_rise"] * 3 + ["shape2_fall"] * 3,
+            "run": "shape2",
+            "direction": ["rise"] * 3 + ["fall"] * 3,
+            "f_tilde_hz": [150.0, 300.0, 450.0, 450.0, 300.0, 150.0],
+            "f0_hz": [150.0, 318.0, 440.0, 450.0, 318.0, 150.0],
+            "f1_hz": 317.5,
+        }
+    ).to_csv(peer, index=False)
     out = tmp_path / "f0.svg"
     drawn = plot_f0_vs_command(paths, jumps, [peer], out)
-    assert list(dict.fromkeys(drawn["panel"])) == ["simulator, source “paper”", "simulator, source “a_new_source”",
-                                                   "VocalTractLab, run “shape2”"]
+    assert list(dict.fromkeys(drawn["panel"])) == [
+        "simulator, source “paper”",
+        "simulator, source “a_new_source”",
+        "VocalTractLab, run “shape2”",
+    ]
     assert drawn.set_index(["panel", "glide"]).loc[("VocalTractLab, run “shape2”", "shape2_rise"), "f1_hz"] == 317.5
     svg = out.read_text()
     assert svg.lstrip().startswith("<?xml") and "no phonation on oe_rise, oe_fall" in svg

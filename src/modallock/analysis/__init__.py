@@ -15,11 +15,22 @@ from __future__ import annotations
 import importlib
 
 _NAMES = {
-    "FAILURES": "glides", "GLIDE_COLUMNS": "glides", "failure_pattern": "glides", "measure_glides": "glides",
-    "qualify": "glides", "summarise": "glides", "extract_f0": "pitch", "pitch_track": "pitch",
-    "Recording": "recordings", "load_recording": "recordings", "read_trials": "recordings",
-    "RecordingError": "layout", "discover_subjects": "layout", "merge_subjects": "layout",
-    "aggregate": "subject", "analyse_subject": "subject",
+    "FAILURES": "glides",
+    "GLIDE_COLUMNS": "glides",
+    "failure_pattern": "glides",
+    "measure_glides": "glides",
+    "qualify": "glides",
+    "summarise": "glides",
+    "extract_f0": "pitch",
+    "pitch_track": "pitch",
+    "Recording": "recordings",
+    "load_recording": "recordings",
+    "read_trials": "recordings",
+    "RecordingError": "layout",
+    "discover_subjects": "layout",
+    "merge_subjects": "layout",
+    "aggregate": "subject",
+    "analyse_subject": "subject",
 }
 __all__ = sorted(_NAMES)
 

@@ -38,16 +38,23 @@ def f0_errors(f0: pd.DataFrame, truth: pd.DataFrame, f_min_hz: float = 0.0, f_ma
         # interpolate the truth in log f; a frame next to a silent truth sample is skipped
         true = np.exp2(np.interp(t, tt, np.log2(tf), left=np.nan, right=np.nan))
         ok = np.isfinite(true) & (true >= f_min_hz) & (true <= f_max_hz)
-        parts.append(pd.DataFrame({"trial": trial, "time_s": t[ok], "f0_hz": frames["f0_hz"].to_numpy(float)[ok],
-                                   "true_f0_hz": true[ok]}))
-    out = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(
-        columns=["trial", "time_s", "f0_hz", "true_f0_hz"])
+        parts.append(
+            pd.DataFrame(
+                {"trial": trial, "time_s": t[ok], "f0_hz": frames["f0_hz"].to_numpy(float)[ok], "true_f0_hz": true[ok]}
+            )
+        )
+    out = (
+        pd.concat(parts, ignore_index=True)
+        if parts
+        else pd.DataFrame(columns=["trial", "time_s", "f0_hz", "true_f0_hz"])
+    )
     out["rel_error"] = np.abs(out["f0_hz"] / out["true_f0_hz"] - 1.0)
     return out
 
 
-def dr_errors(glides: pd.DataFrame, truth: pd.DataFrame, f_low_hz: float, gamma: float,
-              treatment: dict) -> pd.DataFrame:
+def dr_errors(
+    glides: pd.DataFrame, truth: pd.DataFrame, f_low_hz: float, gamma: float, treatment: dict
+) -> pd.DataFrame:
     """DR from the analysis against the DR of the true trajectory, per glide.
 
     Returns
@@ -63,9 +70,18 @@ def dr_errors(glides: pd.DataFrame, truth: pd.DataFrame, f_low_hz: float, gamma:
             true = drmod.DurationRatio(*(np.nan,) * 5)
             true_full = False
         else:
-            true = drmod.duration_ratio(tr["time_s"].to_numpy(float), tr["f0_hz"].to_numpy(float), f_low_hz, gamma,
-                                        **treatment)
+            true = drmod.duration_ratio(
+                tr["time_s"].to_numpy(float), tr["f0_hz"].to_numpy(float), f_low_hz, gamma, **treatment
+            )
             true_full = drmod.is_full(tr["f0_hz"].to_numpy(float), f_low_hz, gamma)
-        rows.append({"trial": g.trial, "full": bool(g.full), "dr": g.dr, "true_dr": true.dr,
-                     "true_full": bool(true_full), "abs_error": abs(g.dr - true.dr)})
+        rows.append(
+            {
+                "trial": g.trial,
+                "full": bool(g.full),
+                "dr": g.dr,
+                "true_dr": true.dr,
+                "true_full": bool(true_full),
+                "abs_error": abs(g.dr - true.dr),
+            }
+        )
     return pd.DataFrame(rows)

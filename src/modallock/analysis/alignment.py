@@ -95,7 +95,7 @@ def resampled_span(fh: sf.SoundFile, fs_out: int, start: int, stop: int) -> np.n
     b1 = stop // up + 1 + margin
     x = channel_span(fh, 0, b0 * down, b1 * down)
     y = signal.resample_poly(x, up, down)
-    return y[start - b0 * up: stop - b0 * up]
+    return y[start - b0 * up : stop - b0 * up]
 
 
 def log_spectrogram(x: np.ndarray, fs: int, hop_s: float, max_hz: float) -> np.ndarray:
@@ -112,8 +112,9 @@ def log_spectrogram(x: np.ndarray, fs: int, hop_s: float, max_hz: float) -> np.n
     mag = np.empty((int(keep.sum()), n_frames))
     for f0 in range(0, n_frames, STFT_CHUNK_FRAMES):
         f1 = min(n_frames, f0 + STFT_CHUNK_FRAMES)
-        _, _, z = signal.stft(x[f0 * hop: (f1 - 1) * hop + nper], fs, nperseg=nper, noverlap=nper - hop,
-                              boundary=None, padded=False)
+        _, _, z = signal.stft(
+            x[f0 * hop : (f1 - 1) * hop + nper], fs, nperseg=nper, noverlap=nper - hop, boundary=None, padded=False
+        )
         mag[:, f0:f1] = np.log1p(np.abs(z[keep]) * scale)
     mag -= mag.mean(axis=1, keepdims=True)
     return mag
@@ -129,11 +130,14 @@ def lag_scores(ref: np.ndarray, rec: np.ndarray) -> np.ndarray:
     # a few rows at a time: the transforms of every row at once would cost 16 bytes per row and lag
     spec = np.zeros(nfft // 2 + 1, dtype=complex)
     for r0 in range(0, ref.shape[0], LAG_CHUNK_ROWS):
-        spec += np.sum(np.fft.rfft(rec[r0:r0 + LAG_CHUNK_ROWS], nfft, axis=1)
-                       * np.conj(np.fft.rfft(ref[r0:r0 + LAG_CHUNK_ROWS], nfft, axis=1)), axis=0)
+        spec += np.sum(
+            np.fft.rfft(rec[r0 : r0 + LAG_CHUNK_ROWS], nfft, axis=1)
+            * np.conj(np.fft.rfft(ref[r0 : r0 + LAG_CHUNK_ROWS], nfft, axis=1)),
+            axis=0,
+        )
     full = np.fft.irfft(spec, nfft)
     # lags 0..len(rec)-1 then the negative ones
-    return np.concatenate([full[nfft - (ref.shape[1] - 1):], full[: rec.shape[1]]])
+    return np.concatenate([full[nfft - (ref.shape[1] - 1) :], full[: rec.shape[1]]])
 
 
 def best_lag(scores: np.ndarray, lags: np.ndarray, exclusion: int) -> tuple[int, float]:
@@ -146,8 +150,9 @@ def best_lag(scores: np.ndarray, lags: np.ndarray, exclusion: int) -> tuple[int,
     return int(lags[i]), confidence
 
 
-def _coarse(ref_feat: np.ndarray, rec_feat: np.ndarray, ref_start: int, hop_s: float, max_offset_s: float,
-            exclusion_s: float) -> tuple[float, float]:
+def _coarse(
+    ref_feat: np.ndarray, rec_feat: np.ndarray, ref_start: int, hop_s: float, max_offset_s: float, exclusion_s: float
+) -> tuple[float, float]:
     """Coarse offset (s; recording time of scheduled time 0) from two feature arrays."""
     scores = lag_scores(ref_feat, rec_feat)
     lags = np.arange(-(ref_feat.shape[-1] - 1), rec_feat.shape[-1])
@@ -169,8 +174,9 @@ def _fit_line(t_sched: np.ndarray, t_rec: np.ndarray) -> tuple[float, float, flo
     return float(offset), float((scale - 1.0) * 1e6), float(np.max(np.abs(resid)))
 
 
-def loopback_estimate(loop: sf.SoundFile, channel: int, playback: sf.SoundFile, trials: pd.DataFrame,
-                      stimuli_cfg: dict, align_cfg: dict) -> tuple[float, float, float, float]:
+def loopback_estimate(
+    loop: sf.SoundFile, channel: int, playback: sf.SoundFile, trials: pd.DataFrame, stimuli_cfg: dict, align_cfg: dict
+) -> tuple[float, float, float, float]:
     """Offset (s), drift (ppm), confidence and max residual (s) from a loopback channel.
 
     Only stretches are read, so memory does not grow with the recording's length
@@ -196,8 +202,9 @@ def loopback_estimate(loop: sf.SoundFile, channel: int, playback: sf.SoundFile, 
     max_hz = float(align_cfg["max_hz"])
     max_offset = float(align_cfg["max_offset_s"])
     onsets = trials["glide_onset_s"].to_numpy(float)
-    totals = np.array([GlideSpec.from_config(stimuli_cfg, d, s).total_s
-                       for d, s in zip(trials["direction"], trials["speed"])])
+    totals = np.array(
+        [GlideSpec.from_config(stimuli_cfg, d, s).total_s for d, s in zip(trials["direction"], trials["speed"])]
+    )
     first = max(0.0, onsets.min() - float(align_cfg["template_lead_s"]))
     last = min(playback.frames / playback.samplerate, first + float(align_cfg["template_s"]))
     ref = resampled_span(playback, fs, int(first * fs), int(last * fs))
@@ -208,8 +215,9 @@ def loopback_estimate(loop: sf.SoundFile, channel: int, playback: sf.SoundFile, 
     k0 = max(0, int(np.floor((first - max_offset) / hop)) - 1)
     stop = int(np.ceil((last + max_offset) * fs)) + 5 * hop_n
     rec_feat = log_spectrogram(channel_span(loop, channel, k0 * hop_n, stop), fs, hop, max_hz)
-    coarse, confidence = _coarse(ref_feat, rec_feat, int(round(first / hop)) - k0, hop, max_offset,
-                                 float(align_cfg["exclusion_s"]))
+    coarse, confidence = _coarse(
+        ref_feat, rec_feat, int(round(first / hop)) - k0, hop, max_offset, float(align_cfg["exclusion_s"])
+    )
     if not np.isfinite(coarse):
         return np.nan, np.nan, 0.0, np.inf
     search = float(align_cfg["search_s"])
@@ -227,7 +235,7 @@ def loopback_estimate(loop: sf.SoundFile, channel: int, playback: sf.SoundFile, 
         c = signal.correlate(seg, glide, mode="valid", method="fft")
         k = int(np.argmax(c))
         # a loopback is the glide itself (normalised correlation near 1); a voice imitating it is not
-        norm = np.sqrt(np.sum(glide**2) * np.sum(seg[k:k + len(glide)] ** 2))
+        norm = np.sqrt(np.sum(glide**2) * np.sum(seg[k : k + len(glide)] ** 2))
         if norm <= 0 or c[k] / norm < float(align_cfg["min_waveform_correlation"]):
             continue
         frac = 0.0
@@ -268,8 +276,9 @@ def voice_levels(path: str | Path, channel: int, hop_s: float, voicing_cfg: dict
             if x.size > 1:
                 # the hum's harmonics under the voice's range pass the high-pass: subtract them, block by
                 # block (the hum is stationary over a block of seconds)
-                x = x.mean() + remove_hum(x - x.mean(), fs, MAINS_HZ[int(np.argmax(mains_magnitudes(x, fs)))],
-                                          voicing_cfg)
+                x = x.mean() + remove_hum(
+                    x - x.mean(), fs, MAINS_HZ[int(np.argmax(mains_magnitudes(x, fs)))], voicing_cfg
+                )
             if zi is None:
                 # start the filter in the steady state of the first sample: a DC offset rings otherwise
                 zi = signal.sosfilt_zi(sos) * x[0]
@@ -277,12 +286,13 @@ def voice_levels(path: str | Path, channel: int, hop_s: float, voicing_cfg: dict
             y = np.concatenate([carry, y])
             k = y.size // n
             out.append(frame_levels(y[: k * n], fs, n / fs))
-            carry = y[k * n:]
+            carry = y[k * n :]
     return np.concatenate(out) if out else np.empty(0)
 
 
-def voice_estimate(levels: np.ndarray, hop_s: float, trials: pd.DataFrame, stimuli_cfg: dict, align_cfg: dict,
-                   voicing_cfg: dict) -> tuple[float, float, float, float]:
+def voice_estimate(
+    levels: np.ndarray, hop_s: float, trials: pd.DataFrame, stimuli_cfg: dict, align_cfg: dict, voicing_cfg: dict
+) -> tuple[float, float, float, float]:
     """Offset (s), drift (ppm), confidence and max residual (s) from the voice itself.
 
     Parameters
@@ -299,19 +309,30 @@ def voice_estimate(levels: np.ndarray, hop_s: float, trials: pd.DataFrame, stimu
     if levels.size == 0:
         return np.nan, np.nan, 0.0, np.inf
     # voice: near the loud frames and clear of the recording's own noise floor
-    threshold = voice_threshold_db(float(np.percentile(levels, 99)), noise_floor_db(levels, voicing_cfg),
-                                   float(align_cfg["voice_level_db"]), voicing_cfg)
+    threshold = voice_threshold_db(
+        float(np.percentile(levels, 99)),
+        noise_floor_db(levels, voicing_cfg),
+        float(align_cfg["voice_level_db"]),
+        voicing_cfg,
+    )
     voiced = (levels >= threshold).astype(float)
     onsets = trials["glide_onset_s"].to_numpy(float)
-    totals = np.array([GlideSpec.from_config(stimuli_cfg, d, s).total_s
-                       for d, s in zip(trials["direction"], trials["speed"])])
+    totals = np.array(
+        [GlideSpec.from_config(stimuli_cfg, d, s).total_s for d, s in zip(trials["direction"], trials["speed"])]
+    )
     lag = float(align_cfg["voice_lag_s"])
     span = int(np.ceil((onsets.max() + totals.max()) / hop)) + 1
     template = np.zeros(span)
     for onset, total in zip(onsets, totals):
-        template[int(round((onset + lag) / hop)): int(round((onset + total) / hop))] = 1.0
-    coarse, confidence = _coarse(template - template.mean(), voiced - voiced.mean(), 0, hop,
-                                 float(align_cfg["max_offset_s"]), float(align_cfg["exclusion_s"]))
+        template[int(round((onset + lag) / hop)) : int(round((onset + total) / hop))] = 1.0
+    coarse, confidence = _coarse(
+        template - template.mean(),
+        voiced - voiced.mean(),
+        0,
+        hop,
+        float(align_cfg["max_offset_s"]),
+        float(align_cfg["exclusion_s"]),
+    )
     if not np.isfinite(coarse):
         return np.nan, np.nan, 0.0, np.inf
     search = float(align_cfg["voice_search_s"])
@@ -338,8 +359,9 @@ def voice_estimate(levels: np.ndarray, hop_s: float, trials: pd.DataFrame, stimu
     return offset, drift, confidence, float(np.median(np.abs(resid - np.median(resid))))
 
 
-def align_subject(subject: str, folder, playback_wav, recordings_cfg: dict, stimuli_cfg: dict,
-                  analysis_cfg: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+def align_subject(
+    subject: str, folder, playback_wav, recordings_cfg: dict, stimuli_cfg: dict, analysis_cfg: dict
+) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Estimate the alignment of each of a subject's session recordings.
 
     Parameters
@@ -387,36 +409,51 @@ def align_subject(subject: str, folder, playback_wav, recordings_cfg: dict, stim
         _wav_info(wav, {**recordings_cfg, "channel": max(channel, sync if sync is not None else 0)})
         if sync is not None:
             with sf.SoundFile(str(wav)) as loop, sf.SoundFile(str(playback_wav)) as play:
-                offset, drift, confidence, resid = loopback_estimate(loop, int(sync), play, trials, stimuli_cfg,
-                                                                     align_cfg)
+                offset, drift, confidence, resid = loopback_estimate(
+                    loop, int(sync), play, trials, stimuli_cfg, align_cfg
+                )
             method, limit = "loopback", float(align_cfg["max_residual_s"])
         else:
             hop = float(align_cfg["hop_s"])
             levels = voice_levels(wav, channel, hop, analysis_cfg["voicing"])
-            offset, drift, confidence, resid = voice_estimate(levels, hop, trials, stimuli_cfg, align_cfg,
-                                                              analysis_cfg["voicing"])
+            offset, drift, confidence, resid = voice_estimate(
+                levels, hop, trials, stimuli_cfg, align_cfg, analysis_cfg["voicing"]
+            )
             method, limit = "voice", float(align_cfg["voice_max_residual_s"])
         if not np.isfinite(offset) or confidence < float(align_cfg["min_confidence"]) or resid > limit:
             raise RecordingError(
                 f"{wav}: the {method} alignment is ambiguous (confidence {confidence:.2f}, minimum "
                 f"{float(align_cfg['min_confidence']):.2f}; glides off the fitted line by up to {resid:.3f} s, "
                 f"limit {limit:.3f} s; best offset {offset:.3f} s). "
-                + ("Check that recordings.sync_channel is the loopback of the playback and that trials.csv is "
-                   "the session schedule; " if sync is not None else
-                   "The voice alone does not pin the offset down (few or irregular glides); record a loopback "
-                   "channel (recordings.sync_channel), or ")
+                + (
+                    "Check that recordings.sync_channel is the loopback of the playback and that trials.csv is "
+                    "the session schedule; "
+                    if sync is not None
+                    else "The voice alone does not pin the offset down (few or irregular glides); record a loopback "
+                    "channel (recordings.sync_channel), or "
+                )
                 + "correct glide_onset_s by hand and set recordings.align: false"
             )
-        estimates.append({"subject": subject, "file": str(wav), "offset_s": offset, "drift_ppm": drift,
-                          "confidence": confidence, "method": method})
+        estimates.append(
+            {
+                "subject": subject,
+                "file": str(wav),
+                "offset_s": offset,
+                "drift_ppm": drift,
+                "confidence": confidence,
+                "method": method,
+            }
+        )
         out = trials.copy()
         out.insert(0, "session", session)
         out["scheduled_onset_s"] = out["glide_onset_s"]
         out["glide_onset_s"] = offset + (1 + drift * 1e-6) * out["scheduled_onset_s"]
         out["file"] = str(wav)
         shifted.append(out)
-    return (pd.DataFrame(estimates, columns=list(ESTIMATE_COLUMNS)),
-            pd.concat(shifted, ignore_index=True)[list(TRIAL_COLUMNS)])
+    return (
+        pd.DataFrame(estimates, columns=list(ESTIMATE_COLUMNS)),
+        pd.concat(shifted, ignore_index=True)[list(TRIAL_COLUMNS)],
+    )
 
 
 def read_aligned_onsets(path) -> dict:

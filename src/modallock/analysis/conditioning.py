@@ -31,8 +31,13 @@ MAINS_HZ = (50.0, 60.0)
 
 def highpass_sos(sample_rate_hz: float, voicing_cfg: dict) -> np.ndarray:
     """Second-order sections of the Butterworth high-pass ``highpass_hz`` of order ``highpass_order``."""
-    return signal.butter(int(voicing_cfg["highpass_order"]), float(voicing_cfg["highpass_hz"]), btype="highpass",
-                         fs=float(sample_rate_hz), output="sos")
+    return signal.butter(
+        int(voicing_cfg["highpass_order"]),
+        float(voicing_cfg["highpass_hz"]),
+        btype="highpass",
+        fs=float(sample_rate_hz),
+        output="sos",
+    )
 
 
 def remove_hum(x: np.ndarray, sample_rate_hz: float, mains_hz: float, voicing_cfg: dict) -> np.ndarray:
@@ -80,8 +85,9 @@ def _mains_peak(x: np.ndarray, t: np.ndarray, mains_hz: float, search_hz: float)
     return float(grid[i])
 
 
-def highpassed(samples: np.ndarray, sample_rate_hz: float, voicing_cfg: dict,
-               mains_hz: float | None = None) -> np.ndarray:
+def highpassed(
+    samples: np.ndarray, sample_rate_hz: float, voicing_cfg: dict, mains_hz: float | None = None
+) -> np.ndarray:
     """A zero-phase high-passed copy of ``samples`` (float64; DC removed first).
 
     Parameters
@@ -178,8 +184,12 @@ def contamination(samples: np.ndarray, sample_rate_hz: float, voicing_cfg: dict)
         return {"n": 0, "dc": 0.0, "hum_power": 0.0, "mains": np.zeros(len(MAINS_HZ))}
     dc = float(x.mean())
     low = (x - dc) - highpassed(x, sample_rate_hz, voicing_cfg)
-    return {"n": int(x.size), "dc": dc, "hum_power": float(np.mean(low * low)),
-            "mains": mains_magnitudes(x - dc, sample_rate_hz)}
+    return {
+        "n": int(x.size),
+        "dc": dc,
+        "hum_power": float(np.mean(low * low)),
+        "mains": mains_magnitudes(x - dc, sample_rate_hz),
+    }
 
 
 def mains_magnitudes(x: np.ndarray, sample_rate_hz: float) -> np.ndarray:
@@ -206,5 +216,8 @@ def combine_contamination(parts: list[dict]) -> dict:
     dc = float(np.sum(w * [p["dc"] for p in parts]))
     power = float(np.sum(w * [p["hum_power"] for p in parts]))
     mains = np.sum([wi * p["mains"] for wi, p in zip(w, parts)], axis=0)
-    return {"dc": dc, "hum_dbfs": 10 * np.log10(power) if power > 0 else SILENCE_DB,
-            "hum_hz": MAINS_HZ[int(np.argmax(mains))] if mains.max() > 0 else np.nan}
+    return {
+        "dc": dc,
+        "hum_dbfs": 10 * np.log10(power) if power > 0 else SILENCE_DB,
+        "hum_hz": MAINS_HZ[int(np.argmax(mains))] if mains.max() > 0 else np.nan,
+    }

@@ -33,8 +33,10 @@ def read_exclusions(path: str | Path) -> pd.DataFrame:
     """
     path = Path(path)
     if not path.is_file():
-        raise SheetError(f"exclusions sheet {path} does not exist; create it with the header "
-                         f"'subject<TAB>trial<TAB>reason' (it may have no rows)")
+        raise SheetError(
+            f"exclusions sheet {path} does not exist; create it with the header "
+            f"'subject<TAB>trial<TAB>reason' (it may have no rows)"
+        )
     with open(path, newline="", encoding="utf-8") as fh:
         lines = [(n, line) for n, line in enumerate(fh, start=1) if line.strip() and not line.startswith("#")]
     if not lines:
@@ -46,18 +48,23 @@ def read_exclusions(path: str | Path) -> pd.DataFrame:
     for (line, _), values in zip(lines[1:], rows[1:]):
         where = f"{path}, line {line}"
         if len(values) != len(header):
-            raise SheetError(f"{where}: {len(values)} field(s), the header has {len(header)}; separate the "
-                             f"columns by single tabs (a tab inside the reason splits it)")
+            raise SheetError(
+                f"{where}: {len(values)} field(s), the header has {len(header)}; separate the "
+                f"columns by single tabs (a tab inside the reason splits it)"
+            )
         rec = dict(zip(header, (v.strip() for v in values)))
         if not rec["trial"].isdigit():
             raise SheetError(f"{where}: trial must be a whole number, got {rec['trial']!r}")
         if not rec["reason"]:
-            raise SheetError(f"{where}: give a reason (free text) for excluding trial {rec['trial']} of "
-                             f"{rec['subject']}")
+            raise SheetError(
+                f"{where}: give a reason (free text) for excluding trial {rec['trial']} of {rec['subject']}"
+            )
         key = (rec["subject"], int(rec["trial"]))
         if key in seen:
-            raise SheetError(f"{where}: subject {key[0]} trial {key[1]} is already excluded on line {seen[key]}; "
-                             f"keep one row per glide")
+            raise SheetError(
+                f"{where}: subject {key[0]} trial {key[1]} is already excluded on line {seen[key]}; "
+                f"keep one row per glide"
+            )
         seen[key] = line
         out.append({"subject": key[0], "trial": key[1], "reason": rec["reason"], "line": line})
     return pd.DataFrame(out, columns=list(COLUMNS) + ["line"])
@@ -79,12 +86,16 @@ def apply_exclusions(glides: pd.DataFrame, path: str | Path) -> pd.DataFrame:
     index = {(str(s), int(t)): i for i, (s, t) in enumerate(zip(out["subject"], out["trial"]))}
     for row in sheet.itertuples(index=False):
         if row.subject not in subjects:
-            raise SheetError(f"{path}, line {row.line}: unknown subject {row.subject!r} (analysed: "
-                             f"{', '.join(sorted(subjects)) or 'none'}); correct the id or delete the row")
+            raise SheetError(
+                f"{path}, line {row.line}: unknown subject {row.subject!r} (analysed: "
+                f"{', '.join(sorted(subjects)) or 'none'}); correct the id or delete the row"
+            )
         i = index.get((row.subject, row.trial))
         if i is None:
-            raise SheetError(f"{path}, line {row.line}: subject {row.subject} has no trial {row.trial}; "
-                             f"correct the trial number (see results/glides/{row.subject}.csv) or delete the row")
+            raise SheetError(
+                f"{path}, line {row.line}: subject {row.subject} has no trial {row.trial}; "
+                f"correct the trial number (see results/glides/{row.subject}.csv) or delete the row"
+            )
         out.iloc[i, out.columns.get_loc("excluded")] = True
         out.iloc[i, out.columns.get_loc("included")] = False
         out.iloc[i, out.columns.get_loc("exclusion_reason")] = f"manual: {row.reason}"

@@ -16,8 +16,9 @@ from ..pngfile import save_png_palette
 from ..stimuli.sounds import GlideSpec
 
 
-def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cfg: dict, analysis_cfg: dict,
-                 path: str | Path) -> None:
+def glide_figure(
+    subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cfg: dict, analysis_cfg: dict, path: str | Path
+) -> None:
     """Write a grid of panels, one per glide, to ``path`` (PNG).
 
     Each panel: f0 (dots; s from the glide onset), the reference glide (grey), the four
@@ -43,23 +44,45 @@ def glide_figure(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_c
     by_trial = {t: g for t, g in f0.groupby("trial", sort=False)}
     y_lo, y_hi = 0.85 * f_low, 1.1 * f_high
     for ax, row in zip(axes.flat, glides.itertuples(index=False)):
-        _draw_glide(ax, row, by_trial.get(row.trial), stimuli_cfg, crit, (y_lo, y_hi), f_low, f_high, title_size=6.5,
-                    tick_size=6)
-    for ax in list(axes.flat)[len(glides):]:
+        _draw_glide(
+            ax,
+            row,
+            by_trial.get(row.trial),
+            stimuli_cfg,
+            crit,
+            (y_lo, y_hi),
+            f_low,
+            f_high,
+            title_size=6.5,
+            tick_size=6,
+        )
+    for ax in list(axes.flat)[len(glides) :]:
         ax.axis("off")
     qualified = bool(glides["qualified"].iloc[0]) if len(glides) else False
-    fig.suptitle(f"{subject}: f0 (Hz) against time from glide onset (s); "
-                 f"{'qualified' if qualified else 'disqualified'}; bars: [t_A, t_B] (orange), [t_a, t_b] (red)",
-                 fontsize=9)
+    fig.suptitle(
+        f"{subject}: f0 (Hz) against time from glide onset (s); "
+        f"{'qualified' if qualified else 'disqualified'}; bars: [t_A, t_B] (orange), [t_a, t_b] (red)",
+        fontsize=9,
+    )
     # fixed margins instead of tight_layout, which measures every tick label of every panel
-    fig.subplots_adjust(left=0.03, right=0.995, bottom=0.02, top=1 - 1.0 / fig.get_figheight(),
-                        wspace=0.12, hspace=0.6)
+    fig.subplots_adjust(left=0.03, right=0.995, bottom=0.02, top=1 - 1.0 / fig.get_figheight(), wspace=0.12, hspace=0.6)
     save_png_palette(fig, path, int(fcfg["dpi"]))
     plt.close(fig)
 
 
-def _draw_glide(ax, row, track, stimuli_cfg: dict, crit, ylim: tuple[float, float], f_low: float, f_high: float,
-                title_size: float, tick_size: float, title: str | None = None) -> None:
+def _draw_glide(
+    ax,
+    row,
+    track,
+    stimuli_cfg: dict,
+    crit,
+    ylim: tuple[float, float],
+    f_low: float,
+    f_high: float,
+    title_size: float,
+    tick_size: float,
+    title: str | None = None,
+) -> None:
     """One glide's panel: reference (grey), critical frequencies (dashed), f0 (dots), the DR
     intervals as bars, F1 (green, where the glide table gives ``f1_hz``) with the reference's
     and the produced f0's first crossings of it (open and filled green circles, where it gives
@@ -105,8 +128,9 @@ def _draw_glide(ax, row, track, stimuli_cfg: dict, crit, ylim: tuple[float, floa
     ax.set_xlim(0.0, spec.total_s)
 
 
-def glide_pages(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cfg: dict, analysis_cfg: dict,
-                paths: dict) -> dict:
+def glide_pages(
+    subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cfg: dict, analysis_cfg: dict, paths: dict
+) -> dict:
     """One legible page per condition: that condition's glides of ``subject``, one panel each.
 
     Parameters
@@ -139,8 +163,12 @@ def glide_pages(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cf
     by_trial = {t: g for t, g in f0.groupby("trial", sort=False)}
     qualified = bool(glides["qualified"].iloc[0]) if len(glides) else False
     chosen = [c for c in CONDITIONS if c.label in paths]
-    of = {c.label: glides[(glides["vowel"] == c.vowel) & (glides["direction"] == c.direction)
-                          & (glides["speed"] == c.speed)] for c in chosen}
+    of = {
+        c.label: glides[
+            (glides["vowel"] == c.vowel) & (glides["direction"] == c.direction) & (glides["speed"] == c.speed)
+        ]
+        for c in chosen
+    }
     cols = int(fcfg["page_columns"])
     rows = max([1] + [math.ceil(len(g) / cols) for g in of.values()])
     width, height = 2.25 * cols, 2.2 * rows + 0.9
@@ -154,8 +182,9 @@ def glide_pages(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cf
     for ax in axes[-1, :]:
         ax.set_xlabel("time from glide onset (s)", fontsize=9)
     # fixed margins (inches): tight_layout would measure every tick label of every panel
-    fig.subplots_adjust(left=0.6 / width, right=1 - 0.1 / width, bottom=0.55 / height, top=1 - 0.75 / height,
-                        wspace=0.08, hspace=0.35)
+    fig.subplots_adjust(
+        left=0.6 / width, right=1 - 0.1 / width, bottom=0.55 / height, top=1 - 0.75 / height, wspace=0.08, hspace=0.35
+    )
     drawn = {}
     for c in chosen:
         mine = of[c.label]
@@ -166,15 +195,29 @@ def glide_pages(subject: str, f0: pd.DataFrame, glides: pd.DataFrame, stimuli_cf
         for k, ax in enumerate(axes.flat):
             ax.set_visible(k < max(1, len(mine)))
         for ax, row in zip(axes.flat, mine.itertuples(index=False)):
-            _draw_glide(ax, row, by_trial.get(row.trial), stimuli_cfg, crit, ylim, f_low, f_high, title_size=9,
-                        tick_size=8, title=f"trial {row.trial}")
+            _draw_glide(
+                ax,
+                row,
+                by_trial.get(row.trial),
+                stimuli_cfg,
+                crit,
+                ylim,
+                f_low,
+                f_high,
+                title_size=9,
+                tick_size=8,
+                title=f"trial {row.trial}",
+            )
         if mine.empty:
             axes[0, 0].text(0.05, 0.5, "no glide of this condition", fontsize=11, transform=axes[0, 0].transAxes)
         has_f1 = "f1_hz" in mine and np.isfinite(pd.to_numeric(mine["f1_hz"], errors="coerce")).any()
         f1_line = "\ngreen: F1, where the reference (open circle) and f0 (filled) first cross it" if has_f1 else ""
-        fig.suptitle(f"{subject} ({'qualified' if qualified else 'disqualified'}): {c.speed} {c.direction} "
-                     f"[{IPA[c.vowel]}], {len(mine)} glides. Grey: reference; dashed: f_A, f_a, f_b, f_B; bars: "
-                     f"[t_A, t_B] (orange), [t_a, t_b] (red){f1_line}", fontsize=10)
+        fig.suptitle(
+            f"{subject} ({'qualified' if qualified else 'disqualified'}): {c.speed} {c.direction} "
+            f"[{IPA[c.vowel]}], {len(mine)} glides. Grey: reference; dashed: f_A, f_a, f_b, f_B; bars: "
+            f"[t_A, t_B] (orange), [t_a, t_b] (red){f1_line}",
+            fontsize=10,
+        )
         save_png_palette(fig, paths[c.label], int(fcfg["page_dpi"]))
         drawn[c.label] = len(mine)
     plt.close(fig)

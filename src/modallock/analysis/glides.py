@@ -33,11 +33,42 @@ from .. import dr as drmod
 from ..design import CONDITIONS
 from ..stimuli.sounds import GlideSpec
 
-GLIDE_COLUMNS = ("subject", "session", "trial", "vowel", "direction", "speed", "full", "excluded", "exclusion_reason",
-                 "qualified", "included", "t_A", "t_B", "t_a", "t_b", "dr")
-DIAGNOSTIC_COLUMNS = ("subject", "trial", "n_frames", "n_voiced", "n_octave_error_frames", "peak",
-                      "clipped_fraction", "rms_dbfs", "wide_n_voiced", "octave_offset", "reference_correlation",
-                      "range_octaves", "failure", "voice_onset_s", "voice_duration_s", "schedule_flag")
+GLIDE_COLUMNS = (
+    "subject",
+    "session",
+    "trial",
+    "vowel",
+    "direction",
+    "speed",
+    "full",
+    "excluded",
+    "exclusion_reason",
+    "qualified",
+    "included",
+    "t_A",
+    "t_B",
+    "t_a",
+    "t_b",
+    "dr",
+)
+DIAGNOSTIC_COLUMNS = (
+    "subject",
+    "trial",
+    "n_frames",
+    "n_voiced",
+    "n_octave_error_frames",
+    "peak",
+    "clipped_fraction",
+    "rms_dbfs",
+    "wide_n_voiced",
+    "octave_offset",
+    "reference_correlation",
+    "range_octaves",
+    "failure",
+    "voice_onset_s",
+    "voice_duration_s",
+    "schedule_flag",
+)
 FAILURES = ("silent", "static", "octave", "narrow")
 #: The paper's words for each failure pattern (subjects.csv reasons).
 FAILURE_TEXT = {
@@ -47,8 +78,11 @@ FAILURE_TEXT = {
     "narrow": "range of the glide limited to less than a quarter of the octave",
 }
 EXCLUSION_REASONS = ("silent", "not_full", "failed_pattern", "clipped", "no_dr", "manual")
-SUBJECT_COLUMNS = ("subject", "source", "n_glides", "n_failed", "failed_fraction") + tuple(
-    f"n_{f}" for f in FAILURES) + ("qualified", "reason")
+SUBJECT_COLUMNS = (
+    ("subject", "source", "n_glides", "n_failed", "failed_fraction")
+    + tuple(f"n_{f}" for f in FAILURES)
+    + ("qualified", "reason")
+)
 
 
 def failure_pattern(time_s: np.ndarray, f0_hz: np.ndarray, ref_hz: np.ndarray, crit: dict) -> tuple[str, dict]:
@@ -93,8 +127,9 @@ def failure_pattern(time_s: np.ndarray, f0_hz: np.ndarray, ref_hz: np.ndarray, c
     return "", out
 
 
-def glide_fullness(f0_hz: np.ndarray, f_low_hz: float, gamma: float, n_bands: int,
-                   treatment: dict) -> tuple[bool, np.ndarray]:
+def glide_fullness(
+    f0_hz: np.ndarray, f_low_hz: float, gamma: float, n_bands: int, treatment: dict
+) -> tuple[bool, np.ndarray]:
     """Whether a glide is full (paper, "Data analysis"), and its octave-error frames.
 
     Parameters
@@ -117,13 +152,21 @@ def glide_fullness(f0_hz: np.ndarray, f_low_hz: float, gamma: float, n_bands: in
         did not reach.
     """
     f = np.asarray(f0_hz, float)
-    octave = drmod.octave_error_frames(f, **treatment) if treatment["octave_errors"] != "keep" \
-        else np.zeros(f.size, bool)
+    octave = (
+        drmod.octave_error_frames(f, **treatment) if treatment["octave_errors"] != "keep" else np.zeros(f.size, bool)
+    )
     return drmod.is_full(np.where(octave, np.nan, f), f_low_hz, gamma, n_bands), octave
 
 
-def measure_glides(subject: str, trials: pd.DataFrame, f0: pd.DataFrame, wide_f0: pd.DataFrame,
-                   audio: pd.DataFrame, stimuli_cfg: dict, analysis_cfg: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+def measure_glides(
+    subject: str,
+    trials: pd.DataFrame,
+    f0: pd.DataFrame,
+    wide_f0: pd.DataFrame,
+    audio: pd.DataFrame,
+    stimuli_cfg: dict,
+    analysis_cfg: dict,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Fullness, DR, exclusion and failure pattern of every glide of a subject.
 
     Parameters
@@ -185,20 +228,46 @@ def measure_glides(subject: str, trials: pd.DataFrame, f0: pd.DataFrame, wide_f0
             reasons.append("clipped")
         if not np.isfinite(res.dr):
             reasons.append("no_dr")
-        rows.append({"subject": subject, "session": getattr(tr, "session", ""), "trial": tr.trial, "vowel": tr.vowel, "direction": tr.direction,
-                     "speed": tr.speed, "full": bool(full), "excluded": bool(reasons),
-                     "exclusion_reason": reasons[0] if reasons else "", "qualified": pd.NA, "included": pd.NA,
-                     "t_A": res.t_A, "t_B": res.t_B, "t_a": res.t_a, "t_b": res.t_b, "dr": res.dr})
-        diags.append({"subject": subject, "trial": tr.trial, "n_frames": int(t.size), "n_voiced": n_voiced,
-                      "n_octave_error_frames": int(octave.sum()),
-                      "peak": float(a["peak"]) if a is not None else np.nan, "clipped_fraction": clipped,
-                      "rms_dbfs": float(a["rms_dbfs"]) if a is not None else np.nan, **measures,
-                      "failure": failure})
+        rows.append(
+            {
+                "subject": subject,
+                "session": getattr(tr, "session", ""),
+                "trial": tr.trial,
+                "vowel": tr.vowel,
+                "direction": tr.direction,
+                "speed": tr.speed,
+                "full": bool(full),
+                "excluded": bool(reasons),
+                "exclusion_reason": reasons[0] if reasons else "",
+                "qualified": pd.NA,
+                "included": pd.NA,
+                "t_A": res.t_A,
+                "t_B": res.t_B,
+                "t_a": res.t_a,
+                "t_b": res.t_b,
+                "dr": res.dr,
+            }
+        )
+        diags.append(
+            {
+                "subject": subject,
+                "trial": tr.trial,
+                "n_frames": int(t.size),
+                "n_voiced": n_voiced,
+                "n_octave_error_frames": int(octave.sum()),
+                "peak": float(a["peak"]) if a is not None else np.nan,
+                "clipped_fraction": clipped,
+                "rms_dbfs": float(a["rms_dbfs"]) if a is not None else np.nan,
+                **measures,
+                "failure": failure,
+            }
+        )
     return pd.DataFrame(rows, columns=list(GLIDE_COLUMNS)), pd.DataFrame(diags, columns=list(DIAGNOSTIC_COLUMNS))
 
 
-def qualify(subject: str, source: str, glides: pd.DataFrame, diagnostics: pd.DataFrame,
-            qualification_cfg: dict) -> tuple[pd.DataFrame, dict]:
+def qualify(
+    subject: str, source: str, glides: pd.DataFrame, diagnostics: pd.DataFrame, qualification_cfg: dict
+) -> tuple[pd.DataFrame, dict]:
     """Qualify a subject from their glides' failure patterns; fill ``qualified``/``included``.
 
     Parameters
@@ -228,14 +297,27 @@ def qualify(subject: str, source: str, glides: pd.DataFrame, diagnostics: pd.Dat
     else:
         main = max(FAILURES, key=lambda f: counts[f])
         detail = ", ".join(f"{f} {counts[f]}" for f in FAILURES if counts[f])
-        reason = (f"disqualified ({main}): {n_failed} of {n} glides fail (limit {limit:.0%}); mostly "
-                  f"{FAILURE_TEXT[main]} ({detail})") if n else "disqualified: no glides"
+        reason = (
+            (
+                f"disqualified ({main}): {n_failed} of {n} glides fail (limit {limit:.0%}); mostly "
+                f"{FAILURE_TEXT[main]} ({detail})"
+            )
+            if n
+            else "disqualified: no glides"
+        )
     out = glides.copy()
     out["qualified"] = qualified
     out["included"] = qualified & ~out["excluded"].astype(bool)
-    row = {"subject": subject, "source": source, "n_glides": n, "n_failed": n_failed,
-           "failed_fraction": round(fraction, 4), **{f"n_{f}": counts[f] for f in FAILURES},
-           "qualified": qualified, "reason": reason}
+    row = {
+        "subject": subject,
+        "source": source,
+        "n_glides": n,
+        "n_failed": n_failed,
+        "failed_fraction": round(fraction, 4),
+        **{f"n_{f}": counts[f] for f in FAILURES},
+        "qualified": qualified,
+        "reason": reason,
+    }
     return out, row
 
 
@@ -246,6 +328,7 @@ def summarise(glides: pd.DataFrame) -> pd.DataFrame:
     subject and for the groups ``all`` (every subject) and ``qualified`` (qualified subjects
     only) a row per condition and a row ``all`` over conditions.
     """
+
     def counts(g: pd.DataFrame) -> dict:
         row = {"recorded": len(g), "full": int(g["full"].sum()), "excluded": int(g["excluded"].sum())}
         for r in EXCLUSION_REASONS:
@@ -259,8 +342,17 @@ def summarise(glides: pd.DataFrame) -> pd.DataFrame:
     for name, g, qualified in groups:
         for c in CONDITIONS:
             sel = g[(g["vowel"] == c.vowel) & (g["direction"] == c.direction) & (g["speed"] == c.speed)]
-            rows.append({"subject": name, "qualified": qualified, "vowel": c.vowel, "direction": c.direction,
-                         "speed": c.speed, **counts(sel)})
-        rows.append({"subject": name, "qualified": qualified, "vowel": "all", "direction": "all", "speed": "all",
-                     **counts(g)})
+            rows.append(
+                {
+                    "subject": name,
+                    "qualified": qualified,
+                    "vowel": c.vowel,
+                    "direction": c.direction,
+                    "speed": c.speed,
+                    **counts(sel),
+                }
+            )
+        rows.append(
+            {"subject": name, "qualified": qualified, "vowel": "all", "direction": "all", "speed": "all", **counts(g)}
+        )
     return pd.DataFrame(rows)

@@ -18,7 +18,6 @@ import csv
 import hashlib
 import json
 import os
-import re
 from pathlib import Path, PurePosixPath, PureWindowsPath
 
 from ..ids import RESERVED_IDS, SESSION_DIR, SUBJECT_ID  # noqa: F401 - part of this module's interface
@@ -41,9 +40,12 @@ def session_folders(folder: str | Path) -> list[tuple[str, Path]]:
         without its ``trials.csv`` (its recording would otherwise be left out unseen).
     """
     folder = Path(folder)
-    sessions = sorted((p.name, p) for p in folder.iterdir() if p.is_dir() and SESSION_DIR.match(p.name)) \
-        if folder.is_dir() else []
-    for name, ses in sessions:
+    sessions = (
+        sorted((p.name, p) for p in folder.iterdir() if p.is_dir() and SESSION_DIR.match(p.name))
+        if folder.is_dir()
+        else []
+    )
+    for _name, ses in sessions:
         if not (ses / TRIALS_FILE).is_file():
             raise RecordingError(
                 f"{ses} has no {TRIALS_FILE}: that session would be left out of {folder.name}'s analysis; put "
@@ -136,11 +138,15 @@ def layout_notes(recordings_dir: str | Path) -> list[str]:
         wrong_case = [n for n in names if n.lower() == TRIALS_FILE and n != TRIALS_FILE]
         nested = sorted(p.parent for p in folder.glob(f"*/{TRIALS_FILE}") if not SESSION_DIR.match(p.parent.name))
         if wrong_case:
-            notes.append(f"{folder} is not analysed: it has {wrong_case[0]!r} but the schedule must be named "
-                         f"{TRIALS_FILE!r} (lower case); rename it")
+            notes.append(
+                f"{folder} is not analysed: it has {wrong_case[0]!r} but the schedule must be named "
+                f"{TRIALS_FILE!r} (lower case); rename it"
+            )
         elif nested:
-            notes.append(f"{folder} is not analysed: it holds subject folders one level down "
-                         f"({', '.join(str(p) for p in nested)}); move each to {root}/<subject>/")
+            notes.append(
+                f"{folder} is not analysed: it holds subject folders one level down "
+                f"({', '.join(str(p) for p in nested)}); move each to {root}/<subject>/"
+            )
         elif names:
             notes.append(f"{folder} is not analysed: it has no {TRIALS_FILE}")
     return notes
@@ -163,13 +169,16 @@ def subject_problems(folder: str | Path) -> list[str]:
     notes = []
     for _, ses in sessions:
         if _file_column(ses / TRIALS_FILE) is None and not (ses / SESSION_FILE).is_file():
-            notes.append(f"{ses} has a {TRIALS_FILE} but no {SESSION_FILE} (and no 'file' column): subject "
-                         f"{folder.name} will stop; put the session's recording there as {SESSION_FILE}")
+            notes.append(
+                f"{ses} has a {TRIALS_FILE} but no {SESSION_FILE} (and no 'file' column): subject "
+                f"{folder.name} will stop; put the session's recording there as {SESSION_FILE}"
+            )
     return notes
 
 
-def merge_subjects(real: list[str], synthetic: list[str], recordings_dir: str | Path,
-                   synthetic_dir: str | Path) -> list[str]:
+def merge_subjects(
+    real: list[str], synthetic: list[str], recordings_dir: str | Path, synthetic_dir: str | Path
+) -> list[str]:
     """Real + synthetic subject ids; an id in both (in any case) is an error naming both folders."""
     lower = {s.lower(): s for s in synthetic}
     both = sorted(s for s in real if s.lower() in lower)

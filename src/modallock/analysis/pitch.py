@@ -51,7 +51,9 @@ def pitch_kwargs(pitch_cfg: dict) -> dict:
     }
 
 
-def pitch_track(samples: np.ndarray, sample_rate_hz: float, start_s: float, pitch_cfg: dict) -> tuple[np.ndarray, np.ndarray]:
+def pitch_track(
+    samples: np.ndarray, sample_rate_hz: float, start_s: float, pitch_cfg: dict
+) -> tuple[np.ndarray, np.ndarray]:
     """Praat's cc pitch of one stretch of audio.
 
     Parameters
@@ -74,16 +76,23 @@ def pitch_track(samples: np.ndarray, sample_rate_hz: float, start_s: float, pitc
     min_len = 3.0 / kwargs["pitch_floor"] + 2.0 / sample_rate_hz  # cc needs three periods of the floor
     if samples.size / sample_rate_hz < min_len:
         return np.empty(0), np.empty(0)
-    sound = parselmouth.Sound(np.ascontiguousarray(samples, dtype=np.float64), float(sample_rate_hz), start_time=start_s)
+    sound = parselmouth.Sound(
+        np.ascontiguousarray(samples, dtype=np.float64), float(sample_rate_hz), start_time=start_s
+    )
     pitch = sound.to_pitch_cc(**kwargs)
     f0 = pitch.selected_array["frequency"].astype(np.float64)
     f0[f0 <= 0] = np.nan
     return np.asarray(pitch.xs(), dtype=np.float64), f0
 
 
-def extract_f0(rec: Recording, pitch_cfgs: dict[str, dict], clip_level: float = 0.999, log=None,
-               voice_cfg: dict | None = None, voicing_cfg: dict | None = None,
-               ) -> tuple[dict[str, pd.DataFrame], pd.DataFrame]:
+def extract_f0(
+    rec: Recording,
+    pitch_cfgs: dict[str, dict],
+    clip_level: float = 0.999,
+    log=None,
+    voice_cfg: dict | None = None,
+    voicing_cfg: dict | None = None,
+) -> tuple[dict[str, pd.DataFrame], pd.DataFrame]:
     """f0 tracks of every glide window of a recording, each WAV opened once for all tracks.
 
     Parameters
@@ -136,7 +145,7 @@ def extract_f0(rec: Recording, pitch_cfgs: dict[str, dict], clip_level: float = 
                     i1 = min(fh.frames, int(round(row.window_end_s * fs)))
                     e0 = min(i0, max(0, int(round(start_s * fs))))
                     span = rec.read_span(fh, e0, i1)
-                    yield span[i0 - e0:], span, fs, i0, e0, row
+                    yield span[i0 - e0 :], span, fs, i0, e0, row
 
     frame_s = float(voice_cfg["frame_s"]) if voice_cfg else 0.0
     # first pass: each file's noise floor and what lies below the pitch range (DC, hum)
@@ -147,13 +156,20 @@ def extract_f0(rec: Recording, pitch_cfgs: dict[str, dict], clip_level: float = 
         found = survey.get(row.file, {})
         clean = highpassed(span, fs, voicing_cfg, found["hum_hz"]) if found.get("conditioned") else span
         for name, cfg in pitch_cfgs.items():
-            t, f0 = pitch_track(clean[i0 - e0:], fs, i0 / fs, cfg)
-            parts[name].append(pd.DataFrame({"trial": row.trial, "time_s": t - row.glide_onset_s, "f0_hz": f0,
-                                             "voiced": np.isfinite(f0)}))
+            t, f0 = pitch_track(clean[i0 - e0 :], fs, i0 / fs, cfg)
+            parts[name].append(
+                pd.DataFrame(
+                    {"trial": row.trial, "time_s": t - row.glide_onset_s, "f0_hz": f0, "voiced": np.isfinite(f0)}
+                )
+            )
         peak = float(np.max(np.abs(x))) if x.size else 0.0
         rms = float(np.sqrt(np.mean(x**2))) if x.size else 0.0
-        entry = {"trial": row.trial, "peak": peak, "rms_dbfs": 20 * np.log10(rms) if rms > 0 else -np.inf,
-                 "clipped_fraction": float(np.mean(np.abs(x) >= clip_level)) if x.size else 0.0}
+        entry = {
+            "trial": row.trial,
+            "peak": peak,
+            "rms_dbfs": 20 * np.log10(rms) if rms > 0 else -np.inf,
+            "clipped_fraction": float(np.mean(np.abs(x) >= clip_level)) if x.size else 0.0,
+        }
         if voice_cfg:
             levels.append((row.file, frame_levels(clean, fs, frame_s), e0 / fs - row.glide_onset_s))
         stats.append(entry)
@@ -161,15 +177,17 @@ def extract_f0(rec: Recording, pitch_cfgs: dict[str, dict], clip_level: float = 
     if voice_cfg:
         audio["file"] = [f for f, _, _ in levels]
         audio["voice_peak_dbfs"] = [float(lv.max()) if lv.size else SILENCE_DB for _, lv, _ in levels]
-        audio["voice_onset_s"], audio["voice_end_s"] = _voice_spans(levels, frame_s, float(voice_cfg["level_db"]),
-                                                                    voicing_cfg, survey)
+        audio["voice_onset_s"], audio["voice_end_s"] = _voice_spans(
+            levels, frame_s, float(voice_cfg["level_db"]), voicing_cfg, survey
+        )
     audio.attrs["recording"] = survey
     order = {t: i for i, t in enumerate(rec.trials["trial"])}
     tracks = {}
     for name, chunks in parts.items():
         f0 = pd.concat(chunks, ignore_index=True) if chunks else pd.DataFrame(columns=F0_COLUMNS)
-        f0 = f0.sort_values(["trial", "time_s"], key=lambda s: s.map(order) if s.name == "trial" else s,
-                            kind="stable").reset_index(drop=True)
+        f0 = f0.sort_values(
+            ["trial", "time_s"], key=lambda s: s.map(order) if s.name == "trial" else s, kind="stable"
+        ).reset_index(drop=True)
         tracks[name] = f0[list(F0_COLUMNS)]
     return tracks, audio
 
@@ -194,15 +212,19 @@ def _survey(windows, frame_s: float, voicing_cfg: dict) -> dict:
     return out
 
 
-def _voice_spans(levels: list, frame_s: float, level_db: float, voicing_cfg: dict | None,
-                 survey: dict) -> tuple[list, list]:
+def _voice_spans(
+    levels: list, frame_s: float, level_db: float, voicing_cfg: dict | None, survey: dict
+) -> tuple[list, list]:
     """Each trial's voice onset and end (s from its glide onset) from its frame levels (of the
     audio the pitch was measured on), judged against the trial's loudest frame and, with
     ``voicing_cfg``, its file's noise floor in that audio (written into ``survey``)."""
     floors = {}
     for wav in dict.fromkeys(f for f, _, _ in levels):
-        floors[wav] = (noise_floor_db(np.concatenate([lv for f, lv, _ in levels if f == wav]), voicing_cfg)
-                       if voicing_cfg else SILENCE_DB)
+        floors[wav] = (
+            noise_floor_db(np.concatenate([lv for f, lv, _ in levels if f == wav]), voicing_cfg)
+            if voicing_cfg
+            else SILENCE_DB
+        )
         if wav in survey:
             survey[wav]["noise_floor_dbfs"] = floors[wav]
     onsets, ends = [], []

@@ -93,7 +93,7 @@ class Recording:
             block = fh.read(min(BLOCK_FRAMES, out.size - pos), dtype="float64", always_2d=True)
             if not len(block):
                 break
-            out[pos:pos + len(block)] = block[:, self.channel]
+            out[pos : pos + len(block)] = block[:, self.channel]
             pos += len(block)
         return out[:pos]
 
@@ -106,8 +106,9 @@ def channel_levels_dbfs(rec: Recording, wav: str | Path) -> np.ndarray:
         power, n = np.zeros(fh.channels), 0
         for row in rows.itertuples(index=False):
             fh.seek(int(round(row.window_start_s * fs)))
-            block = fh.read(int(round((row.window_end_s - row.window_start_s) * fs)), dtype="float32",
-                            always_2d=True).astype(np.float64)
+            block = fh.read(
+                int(round((row.window_end_s - row.window_start_s) * fs)), dtype="float32", always_2d=True
+            ).astype(np.float64)
             block -= block.mean(axis=0) if len(block) else 0.0
             power += np.sum(block * block, axis=0)
             n += len(block)
@@ -166,8 +167,15 @@ def read_trials(path: str | Path) -> pd.DataFrame:
     except (pd.errors.ParserError, UnicodeDecodeError) as exc:
         raise RecordingError(f"{path} is not a readable CSV ({exc}); write it comma-separated, UTF-8") from None
     raw.columns = [str(c).strip() for c in raw.columns]
-    check_columns(path, list(raw.columns), REQUIRED_COLUMNS, OPTIONAL_COLUMNS,
-                  f"{','.join(REQUIRED_COLUMNS)}[,file]", "comma", error=RecordingError)
+    check_columns(
+        path,
+        list(raw.columns),
+        REQUIRED_COLUMNS,
+        OPTIONAL_COLUMNS,
+        f"{','.join(REQUIRED_COLUMNS)}[,file]",
+        "comma",
+        error=RecordingError,
+    )
     if raw.empty:
         raise RecordingError(f"{path}: no trials listed; add one row per recorded trial")
     for col in raw.columns:
@@ -197,8 +205,13 @@ def read_trials(path: str | Path) -> pd.DataFrame:
             raise RecordingError(
                 f"{where}: glide_onset_s must be a number of seconds >= 0, got {rec['glide_onset_s']!r}"
             )
-        row = {"trial": trial, "vowel": rec["vowel"], "direction": rec["direction"], "speed": rec["speed"],
-               "glide_onset_s": onset}
+        row = {
+            "trial": trial,
+            "vowel": rec["vowel"],
+            "direction": rec["direction"],
+            "speed": rec["speed"],
+            "glide_onset_s": onset,
+        }
         if "file" in rec:
             if not rec["file"]:
                 raise RecordingError(f"{where}: empty 'file'; name the trial's WAV or drop the column")
@@ -314,8 +327,7 @@ def check_schedule(trials: pd.DataFrame) -> None:
         prev = None
         for row in rows.sort_values("trial", kind="stable").itertuples(index=False):
             if prev is not None:
-                where = (f"{row.schedule}, row {row.row} (trial {row.trial}) and row {prev.row} "
-                         f"(trial {prev.trial})")
+                where = f"{row.schedule}, row {row.row} (trial {row.trial}) and row {prev.row} (trial {prev.trial})"
                 if row.glide_onset_s <= prev.glide_onset_s:
                     raise RecordingError(
                         f"{where}: glide_onset_s {row.glide_onset_s:.3f} s is not after {prev.glide_onset_s:.3f} s "
@@ -332,8 +344,14 @@ def check_schedule(trials: pd.DataFrame) -> None:
             prev = row
 
 
-def load_recording(subject: str, folder: str | Path, recordings_cfg: dict, stimuli_cfg: dict,
-                   window_cfg: dict, aligned_onsets: dict | None = None) -> Recording:
+def load_recording(
+    subject: str,
+    folder: str | Path,
+    recordings_cfg: dict,
+    stimuli_cfg: dict,
+    window_cfg: dict,
+    aligned_onsets: dict | None = None,
+) -> Recording:
     """Validate a subject's folder and compute each trial's glide window.
 
     Parameters

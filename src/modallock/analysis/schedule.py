@@ -30,8 +30,14 @@ from .layout import RecordingError
 SCHEDULE_FLAGS = ("onset", "direction", "speed")
 
 
-def schedule_flags(trials: pd.DataFrame, audio: pd.DataFrame, measures: pd.DataFrame, stimuli_cfg: dict,
-                   check_cfg: dict, min_voiced_frames: int) -> pd.DataFrame:
+def schedule_flags(
+    trials: pd.DataFrame,
+    audio: pd.DataFrame,
+    measures: pd.DataFrame,
+    stimuli_cfg: dict,
+    check_cfg: dict,
+    min_voiced_frames: int,
+) -> pd.DataFrame:
     """Per trial: ``voice_onset_s, voice_duration_s, schedule_flag`` ('' or one of :data:`SCHEDULE_FLAGS`)
     and ``judged`` (enough voicing to judge the trial).
 
@@ -68,8 +74,15 @@ def schedule_flags(trials: pd.DataFrame, audio: pd.DataFrame, measures: pd.DataF
                 flag = "direction"
             elif abs(duration - other) < abs(duration - own):
                 flag = "speed"
-        rows.append({"trial": tr.trial, "voice_onset_s": onset, "voice_duration_s": duration, "schedule_flag": flag,
-                     "judged": judged})
+        rows.append(
+            {
+                "trial": tr.trial,
+                "voice_onset_s": onset,
+                "voice_duration_s": duration,
+                "schedule_flag": flag,
+                "judged": judged,
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -95,8 +108,9 @@ def voice_margin_db(audio: pd.DataFrame, recording: dict) -> float:
     return float(np.nanmedian(audio["voice_peak_dbfs"] - floors))
 
 
-def check_subject_schedule(subject: str, trials: pd.DataFrame, flags: pd.DataFrame, check_cfg: dict,
-                           audio: pd.DataFrame | None = None) -> None:
+def check_subject_schedule(
+    subject: str, trials: pd.DataFrame, flags: pd.DataFrame, check_cfg: dict, audio: pd.DataFrame | None = None
+) -> None:
     """Stop when more than ``max_disagreeing_fraction`` of the judged trials disagree with the schedule.
 
     Parameters
@@ -121,31 +135,39 @@ def check_subject_schedule(subject: str, trials: pd.DataFrame, flags: pd.DataFra
     main = max(SCHEDULE_FLAGS, key=lambda f: counts[f])
     listed = ", ".join(f"{t} ({f})" for t, f in zip(bad["trial"].head(12), bad["schedule_flag"].head(12)))
     schedules = sorted({str(p) for p in trials.get("schedule", [])}) or ["trials.csv"]
-    head = (f"{subject}: {len(bad)} of {len(judged)} judged trials disagree with the schedule "
-            f"({', '.join(schedules)}; limit {limit:.0%}, analysis.schedule_check.max_disagreeing_fraction): "
-            f"trials {listed}{' ...' if len(bad) > 12 else ''}. ")
+    head = (
+        f"{subject}: {len(bad)} of {len(judged)} judged trials disagree with the schedule "
+        f"({', '.join(schedules)}; limit {limit:.0%}, analysis.schedule_check.max_disagreeing_fraction): "
+        f"trials {listed}{' ...' if len(bad) > 12 else ''}. "
+    )
     recording = audio.attrs.get("recording", {}) if audio is not None else {}
     measured = f" Measured: {recording_measures(recording, audio)}." if recording else ""
     margin = voice_margin_db(audio, recording) if audio is not None else np.nan
     lags = bad.loc[bad["schedule_flag"] == "onset", "voice_onset_s"].to_numpy(float)
     spread = float(np.subtract(*np.percentile(lags, [75, 25]))) if lags.size else np.nan
     if main == "onset" and np.isfinite(margin) and margin < float(check_cfg["level_db"]):
-        cause = (f"Likely cause: the noise floor -- the voice's loudest frames stand a median {margin:.0f} dB over "
-                 f"the recording's noise floor, less than the {float(check_cfg['level_db']):.0f} dB "
-                 f"(analysis.schedule_check.level_db) over which a voice's start is seen; the onsets found scatter "
-                 f"(interquartile range {spread:.2f} s), as they do where a voice fades in below the floor, not as "
-                 f"one offset would. Fix: listen to the flagged trials; if their onsets are right, record (or "
-                 f"re-export) with the voice further above the floor (microphone closer, gain up, noise sources "
-                 f"off); the f0 of a voice this close to the floor is unreliable at the glide's ends.")
+        cause = (
+            f"Likely cause: the noise floor -- the voice's loudest frames stand a median {margin:.0f} dB over "
+            f"the recording's noise floor, less than the {float(check_cfg['level_db']):.0f} dB "
+            f"(analysis.schedule_check.level_db) over which a voice's start is seen; the onsets found scatter "
+            f"(interquartile range {spread:.2f} s), as they do where a voice fades in below the floor, not as "
+            f"one offset would. Fix: listen to the flagged trials; if their onsets are right, record (or "
+            f"re-export) with the voice further above the floor (microphone closer, gain up, noise sources "
+            f"off); the f0 of a voice this close to the floor is unreliable at the glide's ends."
+        )
     elif main == "onset":
         lag = float(np.median(lags))
-        cause = (f"Likely cause: an offset -- the voice starts a median {abs(lag):.2f} s "
-                 f"{'before' if lag < 0 else 'after'} glide_onset_s (the recording did not start with the "
-                 f"playback). Fix: shift every glide_onset_s by about {lag:+.2f} s, or set recordings.align: "
-                 f"true to estimate the offset (docs/recordings.md, 'Alignment').")
+        cause = (
+            f"Likely cause: an offset -- the voice starts a median {abs(lag):.2f} s "
+            f"{'before' if lag < 0 else 'after'} glide_onset_s (the recording did not start with the "
+            f"playback). Fix: shift every glide_onset_s by about {lag:+.2f} s, or set recordings.align: "
+            f"true to estimate the offset (docs/recordings.md, 'Alignment')."
+        )
     else:
-        cause = (f"Likely cause: swapped rows or the wrong list -- the glides run the other way or last as long "
-                 f"as another speed than their rows say ({counts['direction']} direction, {counts['speed']} "
-                 f"speed). Fix: compare trials.csv with the subject's schedule stimuli/sessions/{subject}.csv "
-                 f"(or trial list stimuli/trial_lists/{subject}.csv) and correct the rows.")
+        cause = (
+            f"Likely cause: swapped rows or the wrong list -- the glides run the other way or last as long "
+            f"as another speed than their rows say ({counts['direction']} direction, {counts['speed']} "
+            f"speed). Fix: compare trials.csv with the subject's schedule stimuli/sessions/{subject}.csv "
+            f"(or trial list stimuli/trial_lists/{subject}.csv) and correct the rows."
+        )
     raise RecordingError(head + cause + measured + " The per-trial measures are in the job's log.")

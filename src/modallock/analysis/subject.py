@@ -16,8 +16,16 @@ from .schedule import check_subject_schedule, schedule_flags
 from .textgrid import glide_textgrid
 
 
-def analyse_subject(subject: str, folder: str | Path, source: str, recordings_cfg: dict, stimuli_cfg: dict,
-                    analysis_cfg: dict, log=None, aligned_onsets: dict | None = None) -> dict:
+def analyse_subject(
+    subject: str,
+    folder: str | Path,
+    source: str,
+    recordings_cfg: dict,
+    stimuli_cfg: dict,
+    analysis_cfg: dict,
+    log=None,
+    aligned_onsets: dict | None = None,
+) -> dict:
     """Validate, extract f0, measure every glide and qualify one subject.
 
     Parameters
@@ -44,38 +52,63 @@ def analyse_subject(subject: str, folder: str | Path, source: str, recordings_cf
     # on which the failure patterns are measured
     wide_cfg = {**analysis_cfg["pitch"], **analysis_cfg["qualification"]["pitch"]}
     check_cfg = analysis_cfg["schedule_check"]
-    tracks, audio = extract_f0(rec, {"f0": analysis_cfg["pitch"], "wide": wide_cfg}, clip, log=log,
-                               voice_cfg=check_cfg, voicing_cfg=analysis_cfg["voicing"])
+    tracks, audio = extract_f0(
+        rec,
+        {"f0": analysis_cfg["pitch"], "wide": wide_cfg},
+        clip,
+        log=log,
+        voice_cfg=check_cfg,
+        voicing_cfg=analysis_cfg["voicing"],
+    )
     f0, wide = tracks["f0"], tracks["wide"]
     glides, diagnostics = measure_glides(subject, rec.trials, f0, wide, audio, stimuli_cfg, analysis_cfg)
     # a channel without voice beside one with it: the wrong channel, not a subject who did not sing
-    check_voiced_channel(rec, diagnostics.set_index("trial")["wide_n_voiced"]
-                         >= int(analysis_cfg["qualification"]["min_voiced_frames"]),
-                         float(analysis_cfg["voicing"]["floor_margin_db"]))
-    flags = schedule_flags(rec.trials, audio, diagnostics, stimuli_cfg, check_cfg,
-                           int(analysis_cfg["qualification"]["min_voiced_frames"]))
+    check_voiced_channel(
+        rec,
+        diagnostics.set_index("trial")["wide_n_voiced"] >= int(analysis_cfg["qualification"]["min_voiced_frames"]),
+        float(analysis_cfg["voicing"]["floor_margin_db"]),
+    )
+    flags = schedule_flags(
+        rec.trials, audio, diagnostics, stimuli_cfg, check_cfg, int(analysis_cfg["qualification"]["min_voiced_frames"])
+    )
     for col in ("voice_onset_s", "voice_duration_s", "schedule_flag"):
         diagnostics[col] = flags[col].to_numpy()
     if log and (flags["schedule_flag"] != "").any():
-        log.warning("%s: trials that disagree with their schedule row:\n%s", subject,
-                    flags[flags["schedule_flag"] != ""].to_string(index=False))
+        log.warning(
+            "%s: trials that disagree with their schedule row:\n%s",
+            subject,
+            flags[flags["schedule_flag"] != ""].to_string(index=False),
+        )
     check_subject_schedule(subject, rec.trials, flags, check_cfg, audio)
     glides, row = qualify(subject, source, glides, diagnostics, analysis_cfg["qualification"])
     clipped = clipped_share(rec.trials, audio)
     limit = float(analysis_cfg["exclusion"]["max_subject_clipped_fraction"])
     if clipped > limit:
-        note = (f"clipped: {clipped:.1%} of the glide windows' samples at |x| >= {clip:g} (limit {limit:.0%}, "
-                f"analysis.exclusion.max_subject_clipped_fraction); record with less gain")
+        note = (
+            f"clipped: {clipped:.1%} of the glide windows' samples at |x| >= {clip:g} (limit {limit:.0%}, "
+            f"analysis.exclusion.max_subject_clipped_fraction); record with less gain"
+        )
         row["reason"] = f"{row['reason']}; {note}"
         if log:
             log.warning("%s: %s", subject, note)
     if log:
-        log.info("%s: %d frames voiced of %d; %d full, %d excluded; %s", subject, int(f0["voiced"].sum()),
-                 len(f0), int(glides["full"].sum()), int(glides["excluded"].sum()), row["reason"])
+        log.info(
+            "%s: %d frames voiced of %d; %d full, %d excluded; %s",
+            subject,
+            int(f0["voiced"].sum()),
+            len(f0),
+            int(glides["full"].sum()),
+            int(glides["excluded"].sum()),
+            row["reason"],
+        )
     lengths = {f: rec.n_frames[f] / rec.sample_rate_hz[f] for f in rec.n_frames}
-    return {"f0": f0, "glides": glides, "diagnostics": diagnostics,
-            "subject": pd.DataFrame([row], columns=list(SUBJECT_COLUMNS)),
-            "textgrid": glide_textgrid(rec.trials, glides, lengths)}
+    return {
+        "f0": f0,
+        "glides": glides,
+        "diagnostics": diagnostics,
+        "subject": pd.DataFrame([row], columns=list(SUBJECT_COLUMNS)),
+        "textgrid": glide_textgrid(rec.trials, glides, lengths),
+    }
 
 
 def clipped_share(trials: pd.DataFrame, audio: pd.DataFrame) -> float:
@@ -106,12 +139,15 @@ def aggregate(glide_paths: list, subject_paths: list, exclusions_path: str | Pat
     dict
         ``glides``, ``subjects``, ``summary`` DataFrames.
     """
-    glides = pd.concat([pd.DataFrame(columns=list(GLIDE_COLUMNS))]
-                       + [pd.read_csv(p, keep_default_na=True) for p in glide_paths], ignore_index=True)
+    glides = pd.concat(
+        [pd.DataFrame(columns=list(GLIDE_COLUMNS))] + [pd.read_csv(p, keep_default_na=True) for p in glide_paths],
+        ignore_index=True,
+    )
     glides["exclusion_reason"] = glides["exclusion_reason"].fillna("")
     glides["session"] = glides["session"].fillna("")
     if exclusions_path is not None:
         glides = apply_exclusions(glides, exclusions_path)
-    subjects = pd.concat([pd.DataFrame(columns=list(SUBJECT_COLUMNS))] + [pd.read_csv(p) for p in subject_paths],
-                         ignore_index=True)
+    subjects = pd.concat(
+        [pd.DataFrame(columns=list(SUBJECT_COLUMNS))] + [pd.read_csv(p) for p in subject_paths], ignore_index=True
+    )
     return {"glides": glides, "subjects": subjects, "summary": summarise(glides)}

@@ -41,25 +41,53 @@ def _fill(intervals: list[tuple[float, float, str]], xmax: float) -> list[tuple[
 
 def textgrid_text(tiers: dict[str, list[tuple[float, float, str]]], xmax: float) -> str:
     """A TextGrid (Praat's long text format) with the given interval tiers."""
-    lines = ['File type = "ooTextFile"', 'Object class = "TextGrid"', "", "xmin = 0", f"xmax = {float(xmax)!r}",
-             "tiers? <exists>", f"size = {len(tiers)}", "item []:"]
+    lines = [
+        'File type = "ooTextFile"',
+        'Object class = "TextGrid"',
+        "",
+        "xmin = 0",
+        f"xmax = {float(xmax)!r}",
+        "tiers? <exists>",
+        f"size = {len(tiers)}",
+        "item []:",
+    ]
     for i, (name, intervals) in enumerate(tiers.items(), start=1):
         filled = _fill(intervals, xmax)
-        lines += [f"    item [{i}]:", '        class = "IntervalTier"', f'        name = "{_escape(name)}"',
-                  "        xmin = 0", f"        xmax = {float(xmax)!r}", f"        intervals: size = {len(filled)}"]
+        lines += [
+            f"    item [{i}]:",
+            '        class = "IntervalTier"',
+            f'        name = "{_escape(name)}"',
+            "        xmin = 0",
+            f"        xmax = {float(xmax)!r}",
+            f"        intervals: size = {len(filled)}",
+        ]
         for j, (start, end, label) in enumerate(filled, start=1):
-            lines += [f"        intervals [{j}]:", f"            xmin = {float(start)!r}", f"            xmax = {float(end)!r}",
-                      f'            text = "{_escape(label)}"']
+            lines += [
+                f"        intervals [{j}]:",
+                f"            xmin = {float(start)!r}",
+                f"            xmax = {float(end)!r}",
+                f'            text = "{_escape(label)}"',
+            ]
     return "\n".join(lines) + "\n"
 
 
 def point_tier_lines(index: int, name: str, points: list[tuple[float, str]], xmax: float) -> list[str]:
     """The lines of a point tier (Praat's ``TextTier``) as item ``index`` of a long-format TextGrid."""
     points = sorted(points)
-    lines = [f"    item [{index}]:", '        class = "TextTier"', f'        name = "{_escape(name)}"',
-             "        xmin = 0", f"        xmax = {float(xmax)!r}", f"        points: size = {len(points)}"]
+    lines = [
+        f"    item [{index}]:",
+        '        class = "TextTier"',
+        f'        name = "{_escape(name)}"',
+        "        xmin = 0",
+        f"        xmax = {float(xmax)!r}",
+        f"        points: size = {len(points)}",
+    ]
     for j, (time, mark) in enumerate(points, start=1):
-        lines += [f"        points [{j}]:", f"            number = {float(time)!r}", f'            mark = "{_escape(mark)}"']
+        lines += [
+            f"        points [{j}]:",
+            f"            number = {float(time)!r}",
+            f'            mark = "{_escape(mark)}"',
+        ]
     return lines
 
 
@@ -71,8 +99,10 @@ def with_point_tier(text: str, name: str, points: list[tuple[float, str]]) -> st
     lines = text.rstrip("\n").split("\n")
     head = {key: i for i, line in enumerate(lines[:8]) for key in ("xmax", "size") if line.startswith(f"{key} = ")}
     if set(head) != {"xmax", "size"}:
-        raise ValueError("not a TextGrid in Praat's long text format as textgrid_text writes it (no top-level "
-                         "'xmax =' and 'size =' lines); remake it with the analysis stage")
+        raise ValueError(
+            "not a TextGrid in Praat's long text format as textgrid_text writes it (no top-level "
+            "'xmax =' and 'size =' lines); remake it with the analysis stage"
+        )
     xmax = float(lines[head["xmax"]].split("=", 1)[1])
     size = int(lines[head["size"]].split("=", 1)[1]) + 1
     lines[head["size"]] = f"size = {size}"

@@ -20,7 +20,9 @@ import parselmouth
 from scipy.signal import resample_poly
 
 
-def burg_track(samples: np.ndarray, sample_rate_hz: float, start_s: float, burg_cfg: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def burg_track(
+    samples: np.ndarray, sample_rate_hz: float, start_s: float, burg_cfg: dict
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """F1 and B1 of Praat's Burg tracker on one stretch of audio.
 
     ``samples`` (mono, full scale 1) at ``sample_rate_hz`` start at ``start_s`` (s);
@@ -41,10 +43,13 @@ def burg_track(samples: np.ndarray, sample_rate_hz: float, start_s: float, burg_
         samples = resample_poly(samples, ratio.numerator, ratio.denominator)
         rate = rate * ratio.numerator / ratio.denominator
     sound = parselmouth.Sound(np.ascontiguousarray(samples, dtype=np.float64), rate, start_time=float(start_s))
-    formant = sound.to_formant_burg(time_step=float(burg_cfg["time_step_s"]),
-                                    max_number_of_formants=float(burg_cfg["max_number_of_formants"]),
-                                    maximum_formant=float(burg_cfg["maximum_formant_hz"]), window_length=window,
-                                    pre_emphasis_from=float(burg_cfg["pre_emphasis_from_hz"]))
+    formant = sound.to_formant_burg(
+        time_step=float(burg_cfg["time_step_s"]),
+        max_number_of_formants=float(burg_cfg["max_number_of_formants"]),
+        maximum_formant=float(burg_cfg["maximum_formant_hz"]),
+        window_length=window,
+        pre_emphasis_from=float(burg_cfg["pre_emphasis_from_hz"]),
+    )
     t = np.asarray(formant.xs(), dtype=float)
     f1 = np.array([formant.get_value_at_time(1, ti) for ti in t], dtype=float)
     b1 = np.array([formant.get_bandwidth_at_time(1, ti) for ti in t], dtype=float)

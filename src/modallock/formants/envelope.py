@@ -70,8 +70,9 @@ class Rows:
         return Rows(frame, cluster, self.k[mask], self.f_hz[mask], self.level_db[mask])
 
 
-def rows_from_frames(levels: list[np.ndarray], f0s: list[np.ndarray], usable: list[np.ndarray],
-                     clusters: list[np.ndarray]) -> Rows:
+def rows_from_frames(
+    levels: list[np.ndarray], f0s: list[np.ndarray], usable: list[np.ndarray], clusters: list[np.ndarray]
+) -> Rows:
     """Stack the usable harmonics of several frame sets (e.g. the glides of a vowel).
 
     Parameters
@@ -94,8 +95,9 @@ def rows_from_frames(levels: list[np.ndarray], f0s: list[np.ndarray], usable: li
         out["level_db"].append(lev[fi, ki])
         base += lev.shape[0]
     cat = {key: np.concatenate(v) if v else np.empty(0) for key, v in out.items()}
-    rows = Rows(cat["frame"].astype(int), cat["cluster"].astype(int), cat["k"].astype(int), cat["f_hz"],
-                cat["level_db"])
+    rows = Rows(
+        cat["frame"].astype(int), cat["cluster"].astype(int), cat["k"].astype(int), cat["f_hz"], cat["level_db"]
+    )
     # frames without a usable harmonic drop out; renumber
     return rows.subset(np.ones(rows.k.size, bool)) if rows.k.size else rows
 
@@ -188,8 +190,9 @@ class EnvelopeProblem:
     so only ``D`` touches the rows and ``Q`` enters through small products.
     """
 
-    def __init__(self, rows: Rows, source_degree: int, fixed_theta: np.ndarray, free: np.ndarray,
-                 fixed_beta: np.ndarray | None):
+    def __init__(
+        self, rows: Rows, source_degree: int, fixed_theta: np.ndarray, free: np.ndarray, fixed_beta: np.ndarray | None
+    ):
         self.rows = rows
         self.nf = rows.n_frames
         self.theta = np.asarray(fixed_theta, float).copy()  # F1, B1, F2, B2, F3, B3
@@ -242,8 +245,9 @@ def _sorted_theta(theta: np.ndarray) -> np.ndarray:
     return pairs[np.argsort(pairs[:, 0])].ravel()
 
 
-def levenberg_marquardt(normal, cost, x0: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_iter: int,
-                        tol: float = 1e-9) -> tuple[np.ndarray, float]:
+def levenberg_marquardt(
+    normal, cost, x0: np.ndarray, lo: np.ndarray, hi: np.ndarray, max_iter: int, tol: float = 1e-9
+) -> tuple[np.ndarray, float]:
     """Minimise a least-squares cost within box bounds (Levenberg-Marquardt, steps clipped to the box).
 
     A few parameters and many rows: the problem hands over its normal equations (p x p),
@@ -283,8 +287,15 @@ def levenberg_marquardt(normal, cost, x0: np.ndarray, lo: np.ndarray, hi: np.nda
     return x, cost(x)
 
 
-def fit_envelope(rows: Rows, starts: list, bounds: tuple, source_degree: int, free=None,
-                 fixed_beta: np.ndarray | None = None, max_iter: int = 50) -> EnvelopeFit:
+def fit_envelope(
+    rows: Rows,
+    starts: list,
+    bounds: tuple,
+    source_degree: int,
+    free=None,
+    fixed_beta: np.ndarray | None = None,
+    max_iter: int = 50,
+) -> EnvelopeFit:
     """Least-squares envelope fit from several starting points; the lowest cost wins.
 
     Parameters
@@ -310,8 +321,9 @@ def fit_envelope(rows: Rows, starts: list, bounds: tuple, source_degree: int, fr
     best = None
     for start in starts:
         prob = EnvelopeProblem(rows, source_degree, np.asarray(start, float), free, fixed_beta)
-        x, cost = levenberg_marquardt(prob.normal, prob.cost, np.asarray(start, float)[free], lo[free],
-                                      hi[free], max_iter)
+        x, cost = levenberg_marquardt(
+            prob.normal, prob.cost, np.asarray(start, float)[free], lo[free], hi[free], max_iter
+        )
         if best is None or cost < best[1]:
             best = (x, cost, prob)
     x, cost, prob = best
@@ -366,8 +378,15 @@ def _cluster_normals(rows: Rows, fit: EnvelopeFit, source_degree: int, free: np.
     return np.array(a_c), np.array(b_c), (np.array(c_c) if held else None)
 
 
-def bootstrap_steps(rows: Rows, fit: EnvelopeFit, source_degree: int, free, n_boot: int,
-                    rng: np.random.Generator, held_steps: np.ndarray | None = None) -> np.ndarray | None:
+def bootstrap_steps(
+    rows: Rows,
+    fit: EnvelopeFit,
+    source_degree: int,
+    free,
+    n_boot: int,
+    rng: np.random.Generator,
+    held_steps: np.ndarray | None = None,
+) -> np.ndarray | None:
     """One-step cluster bootstrap: each resample's Gauss-Newton step from ``fit`` (Andrews 2002).
 
     Parameters
@@ -427,8 +446,9 @@ def percentile_f1(fit: EnvelopeFit, steps: np.ndarray | None, free, level: float
     return float(lo), float(hi)
 
 
-def bootstrap_f1(rows: Rows, fit: EnvelopeFit, source_degree: int, free, n_boot: int, level: float,
-                 rng: np.random.Generator) -> tuple[float, float]:
+def bootstrap_f1(
+    rows: Rows, fit: EnvelopeFit, source_degree: int, free, n_boot: int, level: float, rng: np.random.Generator
+) -> tuple[float, float]:
     """One-step cluster bootstrap percentile interval of F1 (Hz) (:func:`bootstrap_steps`).
 
     Returns

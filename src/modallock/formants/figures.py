@@ -13,7 +13,9 @@ from ..pngfile import save_png_palette
 TICKS_HZ = (100, 200, 300, 500, 1000, 2000, 3000, 5000)
 
 
-def formants_figure(subject: str, levels: pd.DataFrame, table: pd.DataFrame, figure_cfg: dict, path: str | Path) -> None:
+def formants_figure(
+    subject: str, levels: pd.DataFrame, table: pd.DataFrame, figure_cfg: dict, path: str | Path
+) -> None:
     """Write one panel per vowel to ``path`` (PNG).
 
     Each panel: every pooled harmonic's level with its frame's level and the source term

@@ -51,7 +51,9 @@ class HarmonicFrames:
             return below & np.isfinite(self.level_db) & (self.level_db - self.floor_db >= floor_margin_db)
 
 
-def frame_centres(track_t: np.ndarray, track_f0: np.ndarray, step_s: float, n_periods: float) -> tuple[np.ndarray, np.ndarray]:
+def frame_centres(
+    track_t: np.ndarray, track_f0: np.ndarray, step_s: float, n_periods: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Analysis frame centres every ``step_s`` where the track is voiced over the whole window.
 
     Parameters
@@ -83,8 +85,16 @@ def frame_centres(track_t: np.ndarray, track_f0: np.ndarray, step_s: float, n_pe
     return centres[ok], f0[ok]
 
 
-def harmonic_levels(samples: np.ndarray, sample_rate_hz: float, start_s: float, track_t: np.ndarray,
-                    track_f0: np.ndarray, step_s: float, n_periods: float, max_hz: float) -> HarmonicFrames:
+def harmonic_levels(
+    samples: np.ndarray,
+    sample_rate_hz: float,
+    start_s: float,
+    track_t: np.ndarray,
+    track_f0: np.ndarray,
+    step_s: float,
+    n_periods: float,
+    max_hz: float,
+) -> HarmonicFrames:
     """Harmonic levels of the voiced frames of one stretch of audio.
 
     ``samples`` (mono, full scale 1) at ``sample_rate_hz`` start at ``start_s`` (s, on the
@@ -108,8 +118,11 @@ def harmonic_levels(samples: np.ndarray, sample_rate_hz: float, start_s: float, 
     fs = float(sample_rate_hz)
     centres, f0c = frame_centres(np.asarray(track_t, float), np.asarray(track_f0, float), step_s, n_periods)
     sample_t = start_s + np.arange(samples.size) / fs
-    keep = (centres - 0.5 * n_periods / f0c >= sample_t[0]) & (centres + 0.5 * n_periods / f0c <= sample_t[-1]) \
-        if samples.size else np.zeros(centres.size, bool)
+    keep = (
+        (centres - 0.5 * n_periods / f0c >= sample_t[0]) & (centres + 0.5 * n_periods / f0c <= sample_t[-1])
+        if samples.size
+        else np.zeros(centres.size, bool)
+    )
     centres, f0c = centres[keep], f0c[keep]
     n_k = int(max_hz // f0c.min()) if centres.size else 0
     if n_k < 1:

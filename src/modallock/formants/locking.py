@@ -28,9 +28,21 @@ import pandas as pd
 from ..stimuli.sounds import GlideSpec
 
 #: One subject's measures per glide (``results/formants/glides/{subject}.csv``).
-SUBJECT_LOCK_COLUMNS = ("subject", "trial", "vowel", "direction", "speed", "f1_hz", "f1_i_hz",
-                        "t_f1_cross_reference_s", "t_f1_cross_s", "lock_at_f1_s", "jump_at_f1_hz", "lock_at_f1_i_s",
-                        "jump_at_f1_i_hz")
+SUBJECT_LOCK_COLUMNS = (
+    "subject",
+    "trial",
+    "vowel",
+    "direction",
+    "speed",
+    "f1_hz",
+    "f1_i_hz",
+    "t_f1_cross_reference_s",
+    "t_f1_cross_s",
+    "lock_at_f1_s",
+    "jump_at_f1_hz",
+    "lock_at_f1_i_s",
+    "jump_at_f1_i_hz",
+)
 #: All subjects' with the glide's ``included`` (``results/formants/glides.csv``).
 LOCK_COLUMNS = SUBJECT_LOCK_COLUMNS[:5] + ("included",) + SUBJECT_LOCK_COLUMNS[5:]
 #: The columns ``results/glides/all.csv`` gains beside the DR's (:func:`join_glides`).
@@ -72,13 +84,17 @@ def largest_jump(time_s: np.ndarray, f0_hz: np.ndarray, centre_hz: float, band: 
     j = np.searchsorted(t, t + window_s)
     valid = j < t.size
     i, j = np.flatnonzero(valid), j[valid]
-    near = (np.abs(f[i] / centre_hz - 1.0) <= band) & (np.abs(f[j] / centre_hz - 1.0) <= band) & \
-        (t[j] - t[i] <= 2.0 * window_s)
+    near = (
+        (np.abs(f[i] / centre_hz - 1.0) <= band)
+        & (np.abs(f[j] / centre_hz - 1.0) <= band)
+        & (t[j] - t[i] <= 2.0 * window_s)
+    )
     return float(np.max(np.abs(f[j] - f[i])[near])) if near.any() else 0.0
 
 
-def glide_locking(time_s: np.ndarray, f0_hz: np.ndarray, spec: GlideSpec, f1_hz: float, f1_i_hz: float,
-                  cfg: dict) -> dict:
+def glide_locking(
+    time_s: np.ndarray, f0_hz: np.ndarray, spec: GlideSpec, f1_hz: float, f1_i_hz: float, cfg: dict
+) -> dict:
     """The measures of the module docstring for one glide (``time_s`` from its onset).
 
     ``cfg`` is ``config['formants']['locking']`` (``lock_tolerance``, ``jump_band``,
@@ -108,8 +124,9 @@ def pooled_f1(formants: pd.DataFrame) -> dict:
     return {(r.subject, r.vowel): float(r.f1_hz) for r in pooled.itertuples(index=False)}
 
 
-def subject_locking(subject: str, trials: pd.DataFrame, f0: pd.DataFrame, f1: dict, stimuli_cfg: dict,
-                    cfg: dict) -> pd.DataFrame:
+def subject_locking(
+    subject: str, trials: pd.DataFrame, f0: pd.DataFrame, f1: dict, stimuli_cfg: dict, cfg: dict
+) -> pd.DataFrame:
     """One row per glide of one subject (:data:`SUBJECT_LOCK_COLUMNS`).
 
     Parameters
@@ -129,15 +146,21 @@ def subject_locking(subject: str, trials: pd.DataFrame, f0: pd.DataFrame, f1: di
     rows = []
     for r in trials.itertuples(index=False):
         f1_hz = f1.get((subject, r.vowel), np.nan)
-        row = {"subject": subject, "trial": int(r.trial), "vowel": r.vowel, "direction": r.direction,
-               "speed": r.speed, "f1_hz": f1_hz, "f1_i_hz": f1_i}
+        row = {
+            "subject": subject,
+            "trial": int(r.trial),
+            "vowel": r.vowel,
+            "direction": r.direction,
+            "speed": r.speed,
+            "f1_hz": f1_hz,
+            "f1_i_hz": f1_i,
+        }
         tr = tracks.get(r.trial)
         if tr is None:
             row.update(dict.fromkeys(SUBJECT_LOCK_COLUMNS[7:], np.nan))
         else:
             spec = GlideSpec.from_config(stimuli_cfg, r.direction, r.speed)
-            row.update(glide_locking(tr["time_s"].to_numpy(float), tr["f0_hz"].to_numpy(float), spec, f1_hz, f1_i,
-                                     cfg))
+            row.update(glide_locking(tr["time_s"].to_numpy(float), tr["f0_hz"].to_numpy(float), spec, f1_hz, f1_i, cfg))
         rows.append(row)
     return pd.DataFrame(rows, columns=list(SUBJECT_LOCK_COLUMNS))
 
@@ -159,20 +182,25 @@ def join_glides(dr: pd.DataFrame, subject_tables: list[pd.DataFrame]) -> tuple[p
         (empty for a glide no subject table has); and the measures of ``dr``'s glides with
         their ``included`` (:data:`LOCK_COLUMNS`), for the statistics.
     """
-    measures = pd.concat([pd.DataFrame(columns=list(SUBJECT_LOCK_COLUMNS))] + list(subject_tables),
-                         ignore_index=True)
+    measures = pd.concat([pd.DataFrame(columns=list(SUBJECT_LOCK_COLUMNS))] + list(subject_tables), ignore_index=True)
     numbers = {c: float for c in SUBJECT_LOCK_COLUMNS[5:]}  # the empty frame's object columns would stay objects
     measures = measures.astype({"trial": int, **numbers}).drop_duplicates(["subject", "trial"], keep="last")
     keys = dr[["subject", "trial"]].astype({"trial": int})
     joined = keys.merge(measures.drop(columns=["vowel", "direction", "speed"]), on=["subject", "trial"], how="left")
     glides = pd.concat([dr.reset_index(drop=True), joined[list(GLIDE_F1_COLUMNS)]], axis=1)
-    locks = pd.concat([dr[["subject", "trial", "vowel", "direction", "speed", "included"]].reset_index(drop=True),
-                       joined[list(SUBJECT_LOCK_COLUMNS[5:])]], axis=1)
+    locks = pd.concat(
+        [
+            dr[["subject", "trial", "vowel", "direction", "speed", "included"]].reset_index(drop=True),
+            joined[list(SUBJECT_LOCK_COLUMNS[5:])],
+        ],
+        axis=1,
+    )
     return glides, locks[list(LOCK_COLUMNS)]
 
 
-def locking_statistics(table: pd.DataFrame, optimizers: list, tolerance: float,
-                       min_subjects: int = 2) -> tuple[pd.DataFrame, pd.DataFrame, str]:
+def locking_statistics(
+    table: pd.DataFrame, optimizers: list, tolerance: float, min_subjects: int = 2
+) -> tuple[pd.DataFrame, pd.DataFrame, str]:
     """Table 1 and the mixed model (the DR's code, :mod:`modallock.stats`) on ``lock_at_f1_i_s``.
 
     The included glides of both vowels; the measure takes the place of the DR.
@@ -191,8 +219,10 @@ def locking_statistics(table: pd.DataFrame, optimizers: list, tolerance: float,
     rows = rows.assign(dr=rows["lock_at_f1_i_s"])
     n_subjects = rows["subject"].nunique()
     if n_subjects < int(min_subjects) or rows["vowel"].nunique() < 2:
-        note = (f"no mixed model: {n_subjects} subject(s) and vowels {sorted(rows['vowel'].unique())} with included "
-                f"glides; it needs {min_subjects} subjects (stats.min_subjects) and both vowels")
+        note = (
+            f"no mixed model: {n_subjects} subject(s) and vowels {sorted(rows['vowel'].unique())} with included "
+            f"glides; it needs {min_subjects} subjects (stats.min_subjects) and both vowels"
+        )
         return table1(rows), pd.DataFrame(columns=list(LME_COLUMNS)), note
     lme, _ = lme_table(rows, list(optimizers), float(tolerance))
     return table1(rows), lme, ""

@@ -25,24 +25,44 @@ def _write(table, path) -> None:
         else:
             table.to_csv(path, index=False, float_format="%.6f")
     except OSError as exc:
-        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc} (is the disk full or the folder "
-                                 f"read-only? free space or choose another results folder, then rerun)") from exc
+        raise OSError(
+            exc.errno,
+            f"cannot write {path}: {exc.strerror or exc} (is the disk full or the folder "
+            f"read-only? free space or choose another results folder, then rerun)",
+        ) from exc
 
 
-def subject_glides(subject: str, folder, recordings_cfg: dict, stimuli_cfg: dict, window_cfg: dict,
-                   clip_level: float, f0_csv, aligned_trials_csv=None) -> list:
+def subject_glides(
+    subject: str,
+    folder,
+    recordings_cfg: dict,
+    stimuli_cfg: dict,
+    window_cfg: dict,
+    clip_level: float,
+    f0_csv,
+    aligned_trials_csv=None,
+) -> list:
     """Every glide of a subject as :class:`~modallock.formants.subject.GlideAudio`.
 
     The glide windows are those of the analysis (:func:`~modallock.analysis.recordings.load_recording`
     with the same settings and, under ``recordings.align``, the same aligned onsets); the f0
     track's times (s from each glide's onset) are moved onto the file's axis.
     """
-    return subject_recording(subject, folder, recordings_cfg, stimuli_cfg, window_cfg, clip_level, f0_csv,
-                             aligned_trials_csv)[1]
+    return subject_recording(
+        subject, folder, recordings_cfg, stimuli_cfg, window_cfg, clip_level, f0_csv, aligned_trials_csv
+    )[1]
 
 
-def subject_recording(subject: str, folder, recordings_cfg: dict, stimuli_cfg: dict, window_cfg: dict,
-                      clip_level: float, f0_csv, aligned_trials_csv=None) -> tuple:
+def subject_recording(
+    subject: str,
+    folder,
+    recordings_cfg: dict,
+    stimuli_cfg: dict,
+    window_cfg: dict,
+    clip_level: float,
+    f0_csv,
+    aligned_trials_csv=None,
+) -> tuple:
     """``(recording, glides, f0)``: the validated :class:`~modallock.analysis.recordings.Recording`,
     :func:`subject_glides` and the f0 table as read."""
     import numpy as np
@@ -58,8 +78,10 @@ def subject_recording(subject: str, folder, recordings_cfg: dict, stimuli_cfg: d
     f0 = pd.read_csv(f0_csv)
     missing = sorted(set(rec.trials["trial"]) - set(f0["trial"]))
     if missing:
-        raise ValueError(f"{f0_csv} has no frames of trial(s) {missing[:5]} of {subject}'s schedule; rerun the "
-                         f"analysis of {subject} (snakemake --forcerun analyse_subject)")
+        raise ValueError(
+            f"{f0_csv} has no frames of trial(s) {missing[:5]} of {subject}'s schedule; rerun the "
+            f"analysis of {subject} (snakemake --forcerun analyse_subject)"
+        )
     tracks = {t: g for t, g in f0.groupby("trial")}
     glides = []
     for wav, rows in rec.trials.groupby("file", sort=False):
@@ -69,18 +91,39 @@ def subject_recording(subject: str, folder, recordings_cfg: dict, stimuli_cfg: d
                 i0 = int(round(row.window_start_s * fs))
                 x = rec.read_span(fh, i0, int(round(row.window_end_s * fs)))
                 track = tracks[row.trial]
-                glides.append(GlideAudio(
-                    trial=int(row.trial), vowel=str(row.vowel), samples=x, sample_rate_hz=fs, start_s=i0 / fs,
-                    track_t=track["time_s"].to_numpy(float) + float(row.glide_onset_s),
-                    track_f0=track["f0_hz"].to_numpy(float),
-                    clipped_fraction=float(np.mean(np.abs(x) >= clip_level)) if x.size else 0.0))
+                glides.append(
+                    GlideAudio(
+                        trial=int(row.trial),
+                        vowel=str(row.vowel),
+                        samples=x,
+                        sample_rate_hz=fs,
+                        start_s=i0 / fs,
+                        track_t=track["time_s"].to_numpy(float) + float(row.glide_onset_s),
+                        track_f0=track["f0_hz"].to_numpy(float),
+                        clipped_fraction=float(np.mean(np.abs(x) >= clip_level)) if x.size else 0.0,
+                    )
+                )
     return rec, glides, f0
 
 
-def run_formants_subject(subject: str, folder, recordings_cfg: dict, stimuli_cfg: dict, window_cfg: dict,
-                         clip_level: float, formants_cfg: dict, seed: int, f0_csv, formants_csv, levels_csv=None,
-                         aligned_trials_csv=None, glides_csv=None, textgrid_in=None, textgrid_out=None,
-                         logger: logging.Logger = log) -> None:
+def run_formants_subject(
+    subject: str,
+    folder,
+    recordings_cfg: dict,
+    stimuli_cfg: dict,
+    window_cfg: dict,
+    clip_level: float,
+    formants_cfg: dict,
+    seed: int,
+    f0_csv,
+    formants_csv,
+    levels_csv=None,
+    aligned_trials_csv=None,
+    glides_csv=None,
+    textgrid_in=None,
+    textgrid_out=None,
+    logger: logging.Logger = log,
+) -> None:
     """Rule ``formants_subject``: one subject's F1 per glide and pooled per vowel, sweep and Burg.
 
     With ``levels_csv`` also the pooled harmonics' levels for the figure (every n-th row, at
@@ -95,8 +138,9 @@ def run_formants_subject(subject: str, folder, recordings_cfg: dict, stimuli_cfg
     from .locking import pooled_f1, subject_locking
     from .subject import LEVEL_COLUMNS, subject_formants
 
-    rec, glides, f0 = subject_recording(subject, folder, recordings_cfg, stimuli_cfg, window_cfg, clip_level,
-                                        f0_csv, aligned_trials_csv)
+    rec, glides, f0 = subject_recording(
+        subject, folder, recordings_cfg, stimuli_cfg, window_cfg, clip_level, f0_csv, aligned_trials_csv
+    )
     levels: list = []
     table = subject_formants(subject, glides, formants_cfg, seed, levels=levels)
     _write(table, formants_csv)
@@ -111,12 +155,25 @@ def run_formants_subject(subject: str, folder, recordings_cfg: dict, stimuli_cfg
             _write(with_point_tier(Path(textgrid_in).read_text(), "F1", f1_points(rec, locks)), textgrid_out)
     pooled = table[table["trial"].isna()]
     for r in pooled.itertuples(index=False):
-        logger.info("%s [%s] %s: F1 %.1f Hz [%.1f, %.1f], %d frames %s", subject, r.vowel, r.method, r.f1_hz,
-                    r.f1_ci_low_hz, r.f1_ci_high_hz, r.n_frames, r.reason)
+        logger.info(
+            "%s [%s] %s: F1 %.1f Hz [%.1f, %.1f], %d frames %s",
+            subject,
+            r.vowel,
+            r.method,
+            r.f1_hz,
+            r.f1_ci_low_hz,
+            r.f1_ci_high_hz,
+            r.n_frames,
+            r.reason,
+        )
     bad = table[(table["reason"].fillna("") != "") & table["trial"].notna() & (table["method"] == "sweep")]
     if len(bad):
-        logger.warning("%s: %d glide(s) without an estimate:\n%s", subject, len(bad),
-                       bad[["trial", "vowel", "reason"]].to_string(index=False))
+        logger.warning(
+            "%s: %d glide(s) without an estimate:\n%s",
+            subject,
+            len(bad),
+            bad[["trial", "vowel", "reason"]].to_string(index=False),
+        )
 
 
 def f1_points(rec, locks) -> list[tuple[float, str]]:
@@ -135,8 +192,9 @@ def f1_points(rec, locks) -> list[tuple[float, str]]:
     return points
 
 
-def run_formants_figure(subject: str, levels_csv, formants_csv, figure_cfg: dict, png,
-                        logger: logging.Logger = log) -> None:
+def run_formants_figure(
+    subject: str, levels_csv, formants_csv, figure_cfg: dict, png, logger: logging.Logger = log
+) -> None:
     """Rule ``formants_figure``: the subject's pooled harmonic levels, the fit, F1 and Praat's F1."""
     import pandas as pd
 
@@ -160,8 +218,16 @@ def run_formants_aggregate(subject_csvs: list, all_csv, logger: logging.Logger =
     logger.info("%d subjects, %d rows", len(tables), len(table))
 
 
-def run_formants_locking(dr_csv, subject_csvs: list, stats_cfg: dict, glides_out, locks_out, table1_out, lme_out,
-                         logger: logging.Logger = log) -> None:
+def run_formants_locking(
+    dr_csv,
+    subject_csvs: list,
+    stats_cfg: dict,
+    glides_out,
+    locks_out,
+    table1_out,
+    lme_out,
+    logger: logging.Logger = log,
+) -> None:
     """Rule ``formants_locking``: ``results/glides/all.csv`` (the DR's table with the F1 columns), every
     glide's crossings and locking at F1 with its ``included``, their Table 1 and mixed model."""
     import pandas as pd
@@ -173,11 +239,15 @@ def run_formants_locking(dr_csv, subject_csvs: list, stats_cfg: dict, glides_out
     _write(glides, glides_out)
     _write(locks, locks_out)
     lme_cfg = stats_cfg["lme"]
-    table1, lme, note = locking_statistics(locks, lme_cfg["optimizers"], lme_cfg["loglik_tolerance"],
-                                           stats_cfg["min_subjects"])
+    table1, lme, note = locking_statistics(
+        locks, lme_cfg["optimizers"], lme_cfg["loglik_tolerance"], stats_cfg["min_subjects"]
+    )
     _write(table1, table1_out)
     _write(lme, lme_out)
     if note:
         logger.warning("%s", note)
-    logger.info("lock at F1 of [i] (s) by condition:\n%s\nmixed model:\n%s", table1.to_string(index=False),
-                lme.to_string(index=False))
+    logger.info(
+        "lock at F1 of [i] (s) by condition:\n%s\nmixed model:\n%s",
+        table1.to_string(index=False),
+        lme.to_string(index=False),
+    )

@@ -29,8 +29,18 @@ from .envelope import (
 )
 from .harmonics import HarmonicFrames, harmonic_levels
 
-FORMANT_COLUMNS = ("subject", "vowel", "trial", "method", "f1_hz", "b1_hz", "f1_ci_low_hz", "f1_ci_high_hz",
-                   "n_frames", "reason")
+FORMANT_COLUMNS = (
+    "subject",
+    "vowel",
+    "trial",
+    "method",
+    "f1_hz",
+    "b1_hz",
+    "f1_ci_low_hz",
+    "f1_ci_high_hz",
+    "n_frames",
+    "reason",
+)
 METHODS = ("sweep", "burg")
 #: Mixed into the seeds so that the bootstrap's draws differ from every other stage's.
 SEED_SALT = 0xF1F1
@@ -65,10 +75,21 @@ def subject_rng(seed: int, subject: str, *more: int) -> np.random.Generator:
 
 def prepare_glide(glide: GlideAudio, cfg: dict) -> _Prepared:
     """Harmonic levels of a glide and the reason it cannot be used ('' if it can)."""
-    frames = harmonic_levels(glide.samples, glide.sample_rate_hz, glide.start_s, glide.track_t, glide.track_f0,
-                             float(cfg["frame_step_s"]), float(cfg["n_periods"]), float(cfg["max_hz"]))
-    usable = frames.usable(float(cfg["max_hz"]), float(cfg["floor_margin_db"])) if frames.n_frames else \
-        np.zeros((0, 0), bool)
+    frames = harmonic_levels(
+        glide.samples,
+        glide.sample_rate_hz,
+        glide.start_s,
+        glide.track_t,
+        glide.track_f0,
+        float(cfg["frame_step_s"]),
+        float(cfg["n_periods"]),
+        float(cfg["max_hz"]),
+    )
+    usable = (
+        frames.usable(float(cfg["max_hz"]), float(cfg["floor_margin_db"]))
+        if frames.n_frames
+        else np.zeros((0, 0), bool)
+    )
     min_frames, min_harm = int(cfg["min_frames"]), int(cfg["min_harmonics"])
     rich = usable.sum(axis=1) >= min_harm if usable.size else np.zeros(frames.n_frames, bool)
     usable = usable & rich[:, None] if usable.size else usable
@@ -77,16 +98,22 @@ def prepare_glide(glide: GlideAudio, cfg: dict) -> _Prepared:
     elif glide.clipped_fraction > float(cfg["max_clipped_fraction"]):
         reason = f"clipped ({100 * glide.clipped_fraction:.2f} % of samples at full scale)"
     elif int(rich.sum()) < min_frames:
-        reason = (f"no harmonics above the noise floor ({int(rich.sum())} frames with {min_harm} harmonics "
-                  f"{cfg['floor_margin_db']} dB above it, < {min_frames})")
+        reason = (
+            f"no harmonics above the noise floor ({int(rich.sum())} frames with {min_harm} harmonics "
+            f"{cfg['floor_margin_db']} dB above it, < {min_frames})"
+        )
     else:
         reason = ""
     return _Prepared(glide, frames, usable, reason)
 
 
 def _rows(prepared: list[_Prepared], clusters: list[np.ndarray]) -> Rows:
-    return rows_from_frames([p.frames.level_db for p in prepared], [p.frames.f0_hz for p in prepared],
-                            [p.usable for p in prepared], clusters)
+    return rows_from_frames(
+        [p.frames.level_db for p in prepared],
+        [p.frames.f0_hz for p in prepared],
+        [p.usable for p in prepared],
+        clusters,
+    )
 
 
 def _bounds(cfg: dict) -> tuple[np.ndarray, np.ndarray]:
@@ -129,14 +156,33 @@ def pooled_starts(rows: Rows, vowel: str, cfg: dict) -> list[np.ndarray]:
 
 
 def _empty_row(subject, vowel, trial, method, n_frames, reason) -> dict:
-    return {"subject": subject, "vowel": vowel, "trial": trial, "method": method, "f1_hz": np.nan,
-            "b1_hz": np.nan, "f1_ci_low_hz": np.nan, "f1_ci_high_hz": np.nan, "n_frames": n_frames,
-            "reason": reason}
+    return {
+        "subject": subject,
+        "vowel": vowel,
+        "trial": trial,
+        "method": method,
+        "f1_hz": np.nan,
+        "b1_hz": np.nan,
+        "f1_ci_low_hz": np.nan,
+        "f1_ci_high_hz": np.nan,
+        "n_frames": n_frames,
+        "reason": reason,
+    }
 
 
 def _row(subject, vowel, trial, method, f1, b1, ci, n_frames) -> dict:
-    return {"subject": subject, "vowel": vowel, "trial": trial, "method": method, "f1_hz": f1, "b1_hz": b1,
-            "f1_ci_low_hz": ci[0], "f1_ci_high_hz": ci[1], "n_frames": n_frames, "reason": ""}
+    return {
+        "subject": subject,
+        "vowel": vowel,
+        "trial": trial,
+        "method": method,
+        "f1_hz": f1,
+        "b1_hz": b1,
+        "f1_ci_low_hz": ci[0],
+        "f1_ci_high_hz": ci[1],
+        "n_frames": n_frames,
+        "reason": "",
+    }
 
 
 def _blocks(time_s: np.ndarray, block_s: float) -> np.ndarray:
@@ -166,8 +212,9 @@ def _median_ci(values: list[np.ndarray], n_boot: int, level: float, rng: np.rand
 LEVEL_COLUMNS = ("vowel", "f_hz", "tract_db", "fit_db")
 
 
-def sweep_rows(subject: str, vowel: str, prepared: list[_Prepared], cfg: dict, seed: int,
-               levels: list | None = None) -> list[dict]:
+def sweep_rows(
+    subject: str, vowel: str, prepared: list[_Prepared], cfg: dict, seed: int, levels: list | None = None
+) -> list[dict]:
     """Sweep rows of one vowel: the pooled fit, then each glide's F1 and B1 given the pooled rest.
 
     ``levels``, if given, receives the pooled harmonics' levels against frequency with the
@@ -204,8 +251,9 @@ def sweep_rows(subject: str, vowel: str, prepared: list[_Prepared], cfg: dict, s
         glo, ghi = lo.copy(), hi.copy()
         glo[0], ghi[0] = max(lo[0], rel_lo * theta[0]), min(hi[0], rel_hi * theta[0])
         starts = [np.r_[theta[0] * s, theta[1:]] for s in cfg["glide_f1_starts"]]
-        fit = fit_envelope(rows, starts, (glo, ghi), degree, free=free, fixed_beta=pooled.beta,
-                           max_iter=int(cfg["max_iter"]))
+        fit = fit_envelope(
+            rows, starts, (glo, ghi), degree, free=free, fixed_beta=pooled.beta, max_iter=int(cfg["max_iter"])
+        )
         # the joint bootstrap: resample b of the glide's blocks steps from the pooled fit's resample b
         # (its whole glides), so the interval carries the error of the pooled rest it is fitted at
         held = held_part(pooled_steps, free) if pooled_steps is not None else None
@@ -232,26 +280,50 @@ def burg_rows(subject: str, vowel: str, prepared: list[_Prepared], cfg: dict, se
         t, f1, b1 = burg_track(g.samples[i0:i1], g.sample_rate_hz, g.start_s + i0 / g.sample_rate_hz, cfg["burg"])
         ok = voiced_at(t, g.track_t, g.track_f0) & np.isfinite(f1)
         if ok.sum() < int(cfg["min_frames"]) * float(cfg["frame_step_s"]) / float(cfg["burg"]["time_step_s"]):
-            out.append(_empty_row(subject, vowel, g.trial, "burg", int(ok.sum()), "Praat's Burg found too few F1 frames"))
+            out.append(
+                _empty_row(subject, vowel, g.trial, "burg", int(ok.sum()), "Praat's Burg found too few F1 frames")
+            )
             continue
         blocks = _blocks(t[ok], float(boot["block_s"]))
         parts = [f1[ok][blocks == b] for b in np.unique(blocks)]
         ci = _median_ci(parts, n_boot, level, subject_rng(seed, subject, 2, g.trial))
-        out.append(_row(subject, vowel, g.trial, "burg", float(np.median(f1[ok])), float(np.nanmedian(b1[ok])), ci,
-                        int(ok.sum())))
+        out.append(
+            _row(
+                subject,
+                vowel,
+                g.trial,
+                "burg",
+                float(np.median(f1[ok])),
+                float(np.nanmedian(b1[ok])),
+                ci,
+                int(ok.sum()),
+            )
+        )
         pooled_f1.append(f1[ok])
         pooled_b1.append(b1[ok])
     if pooled_f1:
         ci = _median_ci(pooled_f1, n_boot, level, subject_rng(seed, subject, 3))
-        out.insert(0, _row(subject, vowel, pd.NA, "burg", float(np.median(np.concatenate(pooled_f1))),
-                           float(np.nanmedian(np.concatenate(pooled_b1))), ci, int(sum(v.size for v in pooled_f1))))
+        out.insert(
+            0,
+            _row(
+                subject,
+                vowel,
+                pd.NA,
+                "burg",
+                float(np.median(np.concatenate(pooled_f1))),
+                float(np.nanmedian(np.concatenate(pooled_b1))),
+                ci,
+                int(sum(v.size for v in pooled_f1)),
+            ),
+        )
     else:
         out.insert(0, _empty_row(subject, vowel, pd.NA, "burg", 0, "no glide of this vowel could be used"))
     return out
 
 
-def subject_formants(subject: str, glides: list[GlideAudio], cfg: dict, seed: int,
-                     methods: tuple = METHODS, levels: list | None = None) -> pd.DataFrame:
+def subject_formants(
+    subject: str, glides: list[GlideAudio], cfg: dict, seed: int, methods: tuple = METHODS, levels: list | None = None
+) -> pd.DataFrame:
     """F1 of one subject: one row per glide and method and one pooled row per vowel and method.
 
     Parameters

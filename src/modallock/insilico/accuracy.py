@@ -74,19 +74,29 @@ def gain_accuracy(folder: str | Path, config: dict, min_amplitude_mm: float | No
         intended = truth["intention_hz"].notna()
         voiced.append(truth.loc[intended, "f0_hz"].notna().to_numpy())
         vowel_of = pd.read_csv(rec / "trials.csv").set_index("trial")["vowel"]
-        tv = truth[intended].assign(vowel=lambda d: d["trial"].map(vowel_of))
+        tv = truth[intended].assign(vowel=lambda d, vowel_of=vowel_of: d["trial"].map(vowel_of))
         for v in per_vowel:
             per_vowel[v].append(tv[tv["vowel"] == v])
         f1 = meta["voice"]["f1_hz"]
         for trial, g in truth.groupby("trial", sort=False):
             own = g["f0_hz"].to_numpy(float)
             top = np.nanmax(own) if np.isfinite(own).any() else np.nan
-            glide_rows.append({"vowel": vowel_of[trial], "full": is_full(own, f_low, dcfg["gamma"]),
-                               "top_over_f1": top / f1[vowel_of[trial]]})
+            glide_rows.append(
+                {
+                    "vowel": vowel_of[trial],
+                    "full": is_full(own, f_low, dcfg["gamma"]),
+                    "top_over_f1": top / f1[vowel_of[trial]],
+                }
+            )
         f0 = pd.read_csv(folder / "f0" / f"{singer}.csv")
         frames.append(f0_errors(f0, truth[["trial", "time_s", "f0_hz"]])["rel_error"])
-        d = dr_errors(glides[glides["subject"] == singer], truth[["trial", "time_s", "f0_hz"]], f_low,
-                      dcfg["gamma"], dcfg["treatment"])
+        d = dr_errors(
+            glides[glides["subject"] == singer],
+            truth[["trial", "time_s", "f0_hz"]],
+            f_low,
+            dcfg["gamma"],
+            dcfg["treatment"],
+        )
         drs.append(d)
     frames = pd.concat(frames)
     d = pd.concat(drs)
@@ -104,17 +114,24 @@ def gain_accuracy(folder: str | Path, config: dict, min_amplitude_mm: float | No
         extra[f"above_f1_{v}_%"] = 100 * (gv["top_over_f1"] > 1.0).mean()
     full = d[d["full"]]
     both = d[d["full"] & d["true_full"]]
-    return {"frames": len(frames), "median_f0_err_%": 100 * frames.median(),
-            "p95_f0_err_%": 100 * frames.quantile(0.95), "full_glides": len(full),
-            "dr_within_0.02_%": 100 * (full["abs_error"] <= 0.02).mean() if len(full) else np.nan,
-            "median_dr_err": full["abs_error"].median() if len(full) else np.nan,
-            # fullness: the analysis (rows) against the simulator's own f0 (columns)
-            "full_both": len(both), "full_analysis_only": int((d["full"] & ~d["true_full"]).sum()),
-            "full_truth_only": int((~d["full"] & d["true_full"]).sum()),
-            "full_neither": int((~d["full"] & ~d["true_full"]).sum()),
-            "dr_within_0.02_both_full_%": 100 * (both["abs_error"] <= 0.02).mean() if len(both) else np.nan,
-            "simulator_voiced_%": 100 * np.concatenate(voiced).mean(), "unstable_trials": unstable,
-            "trials": n_trials, **extra}
+    return {
+        "frames": len(frames),
+        "median_f0_err_%": 100 * frames.median(),
+        "p95_f0_err_%": 100 * frames.quantile(0.95),
+        "full_glides": len(full),
+        "dr_within_0.02_%": 100 * (full["abs_error"] <= 0.02).mean() if len(full) else np.nan,
+        "median_dr_err": full["abs_error"].median() if len(full) else np.nan,
+        # fullness: the analysis (rows) against the simulator's own f0 (columns)
+        "full_both": len(both),
+        "full_analysis_only": int((d["full"] & ~d["true_full"]).sum()),
+        "full_truth_only": int((~d["full"] & d["true_full"]).sum()),
+        "full_neither": int((~d["full"] & ~d["true_full"]).sum()),
+        "dr_within_0.02_both_full_%": 100 * (both["abs_error"] <= 0.02).mean() if len(both) else np.nan,
+        "simulator_voiced_%": 100 * np.concatenate(voiced).mean(),
+        "unstable_trials": unstable,
+        "trials": n_trials,
+        **extra,
+    }
 
 
 def fading_ends(folder: str | Path, config: dict, window_s: float = 0.01) -> pd.DataFrame:
@@ -160,17 +177,27 @@ def fading_ends(folder: str | Path, config: dict, window_s: float = 0.01) -> pd.
             seg = audio[start:stop]
             box = np.ones(n) / n
             # AC levels: the lip pressure carries the mean flow's DC, which a voice level must not count
-            loudest = np.sqrt(np.max(np.convolve(seg ** 2, box, "valid") - np.convolve(seg, box, "valid") ** 2))
+            loudest = np.sqrt(np.max(np.convolve(seg**2, box, "valid") - np.convolve(seg, box, "valid") ** 2))
             te, pe = (float(tv.max()) if len(tv) else np.nan), float(pv.max())
-            rows.append({"subject": singer, "trial": int(g.trial), "vowel": g.vowel, "direction": g.direction,
-                         "truth_end_s": te, "praat_end_s": pe, "praat_later_ms": 1e3 * (pe - te),
-                         "truth_end_db": _ac_level_db(audio, fs, t0 + te, n, loudest) if len(tv) else np.nan,
-                         "praat_end_db": _ac_level_db(audio, fs, t0 + pe, n, loudest),
-                         "dr": g.dr, "true_dr": err.true_dr})
+            rows.append(
+                {
+                    "subject": singer,
+                    "trial": int(g.trial),
+                    "vowel": g.vowel,
+                    "direction": g.direction,
+                    "truth_end_s": te,
+                    "praat_end_s": pe,
+                    "praat_later_ms": 1e3 * (pe - te),
+                    "truth_end_db": _ac_level_db(audio, fs, t0 + te, n, loudest) if len(tv) else np.nan,
+                    "praat_end_db": _ac_level_db(audio, fs, t0 + pe, n, loudest),
+                    "dr": g.dr,
+                    "true_dr": err.true_dr,
+                }
+            )
     return pd.DataFrame(rows)
 
 
 def _ac_level_db(audio: np.ndarray, fs: float, time_s: float, n: int, reference: float) -> float:
     """Standard deviation of ``n`` samples centred at ``time_s`` (s), in dB re ``reference``."""
     i = int(round(time_s * fs))
-    return 20.0 * np.log10(np.std(audio[max(0, i - n // 2): i + n // 2]) / reference)
+    return 20.0 * np.log10(np.std(audio[max(0, i - n // 2) : i + n // 2]) / reference)

@@ -13,10 +13,24 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-COMPENSATION_COLUMNS = ("gain_per_s", "delay_s", "n_singers", "n_qualified", "n_included", "mean_dr_i",
-                        "mean_dr_a", "vowel_effect", "vowel_effect_se", "vowel_effect_ci_low",
-                        "vowel_effect_ci_high", "vowel_effect_p", "n_for_80pct_power", "jumps_per_glide_i",
-                        "jumps_per_glide_a", "note")
+COMPENSATION_COLUMNS = (
+    "gain_per_s",
+    "delay_s",
+    "n_singers",
+    "n_qualified",
+    "n_included",
+    "mean_dr_i",
+    "mean_dr_a",
+    "vowel_effect",
+    "vowel_effect_se",
+    "vowel_effect_ci_low",
+    "vowel_effect_ci_high",
+    "vowel_effect_p",
+    "n_for_80pct_power",
+    "jumps_per_glide_i",
+    "jumps_per_glide_a",
+    "note",
+)
 
 
 def jumps_per_glide(truth: pd.DataFrame, trials: pd.DataFrame, jumps_cfg: dict) -> dict[str, float]:
@@ -27,8 +41,14 @@ def jumps_per_glide(truth: pd.DataFrame, trials: pd.DataFrame, jumps_cfg: dict) 
     vowel_of = trials.set_index("trial")["vowel"]
     counts: dict[str, list[int]] = {"i": [], "a": []}
     for trial, g in truth.groupby("trial"):
-        n = len(find_jumps(g["time_s"].to_numpy(float), g["f0_hz"].to_numpy(float), float(jumps_cfg["jump_min_hz"]),
-                           float(jumps_cfg["jump_window_s"])))
+        n = len(
+            find_jumps(
+                g["time_s"].to_numpy(float),
+                g["f0_hz"].to_numpy(float),
+                float(jumps_cfg["jump_min_hz"]),
+                float(jumps_cfg["jump_window_s"]),
+            )
+        )
         counts[vowel_of[trial]].append(n)
     return {v: (float(np.mean(c)) if c else np.nan) for v, c in counts.items()}
 
@@ -78,8 +98,17 @@ def subjects_for_power(included: pd.DataFrame, effect: float, alpha: float, targ
     return int(n_for_power(float(diff.std(ddof=1)), float(effect), float(alpha), float(target), "two-sided"))
 
 
-def compensation_row(gain: float, delay_s: float, glides_csv, subjects_csv, lme_csv, truth_csvs, trials_csvs,
-                     jumps_cfg: dict, power_cfg: dict) -> dict:
+def compensation_row(
+    gain: float,
+    delay_s: float,
+    glides_csv,
+    subjects_csv,
+    lme_csv,
+    truth_csvs,
+    trials_csvs,
+    jumps_cfg: dict,
+    power_cfg: dict,
+) -> dict:
     """One row of ``compensation.csv`` (see :data:`COMPENSATION_COLUMNS`); ``power_cfg``:
     ``power_alpha``, ``power_target`` (``stats.ttests``)."""
     glides = pd.read_csv(glides_csv)
@@ -98,12 +127,17 @@ def compensation_row(gain: float, delay_s: float, glides_csv, subjects_csv, lme_
     df = float(vowel["df"].iloc[0]) if len(vowel) else np.nan
     low, high = effect_interval(est, se, df)
     return {
-        "gain_per_s": float(gain), "delay_s": float(delay_s), "n_singers": int(glides["subject"].nunique()),
+        "gain_per_s": float(gain),
+        "delay_s": float(delay_s),
+        "n_singers": int(glides["subject"].nunique()),
         "n_qualified": int(subjects["qualified"].astype(bool).sum()) if len(subjects) else 0,
         "n_included": int(len(inc)),
         "mean_dr_i": float(inc.loc[inc["vowel"] == "i", "dr"].mean()) if len(inc) else np.nan,
         "mean_dr_a": float(inc.loc[inc["vowel"] == "a", "dr"].mean()) if len(inc) else np.nan,
-        "vowel_effect": est, "vowel_effect_se": se, "vowel_effect_ci_low": low, "vowel_effect_ci_high": high,
+        "vowel_effect": est,
+        "vowel_effect_se": se,
+        "vowel_effect_ci_low": low,
+        "vowel_effect_ci_high": high,
         "vowel_effect_p": float(vowel["p_value"].iloc[0]) if len(vowel) else np.nan,
         "n_for_80pct_power": subjects_for_power(inc, est, power_cfg["power_alpha"], power_cfg["power_target"]),
         "jumps_per_glide_i": float(np.nanmean(jumps["i"])) if jumps["i"] else np.nan,

@@ -65,9 +65,11 @@ class AuditoryController:
             raise ValueError(f"insilico.control_interval_s must be > 0, got {self.interval_s}")
         ratio = self.delay_s / self.interval_s
         if self.delay_s < 0 or abs(ratio - round(ratio)) > 1e-9:
-            raise ValueError(f"insilico.delay_s = {self.delay_s} s must be >= 0 and a whole number of "
-                             f"insilico.control_interval_s = {self.interval_s} s; choose e.g. "
-                             f"{round(ratio) * self.interval_s:g} s")
+            raise ValueError(
+                f"insilico.delay_s = {self.delay_s} s must be >= 0 and a whole number of "
+                f"insilico.control_interval_s = {self.interval_s} s; choose e.g. "
+                f"{round(ratio) * self.interval_s:g} s"
+            )
         self.delay_steps = int(round(ratio))
         self.reset()
 

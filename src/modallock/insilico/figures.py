@@ -21,19 +21,30 @@ def plot_compensation(table: pd.DataFrame, paper_effect: float, paper_se: float,
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6.0, 3.6))
-    ax.axhspan(paper_effect - paper_se, paper_effect + paper_se, color="tab:orange", alpha=0.25,
-               label=f"paper {paper_effect:+.3f} ± SE {paper_se:.3f}")
+    ax.axhspan(
+        paper_effect - paper_se,
+        paper_effect + paper_se,
+        color="tab:orange",
+        alpha=0.25,
+        label=f"paper {paper_effect:+.3f} ± SE {paper_se:.3f}",
+    )
     ax.axhline(0.0, color="0.6", lw=0.8)
     ok = table["vowel_effect"].notna()
     x = table["gain_per_s"].to_numpy(float)
     est = table.loc[ok, "vowel_effect"].to_numpy(float)
-    yerr = np.vstack([est - table.loc[ok, "vowel_effect_ci_low"].to_numpy(float),
-                      table.loc[ok, "vowel_effect_ci_high"].to_numpy(float) - est])
-    ax.errorbar(x[ok], est, yerr=yerr, fmt="o-", color="tab:blue", capsize=3,
-                label="in silico, mixed model (95 % interval)")
+    yerr = np.vstack(
+        [
+            est - table.loc[ok, "vowel_effect_ci_low"].to_numpy(float),
+            table.loc[ok, "vowel_effect_ci_high"].to_numpy(float) - est,
+        ]
+    )
+    ax.errorbar(
+        x[ok], est, yerr=yerr, fmt="o-", color="tab:blue", capsize=3, label="in silico, mixed model (95 % interval)"
+    )
     for xi, nq in zip(x[~ok], table.loc[~ok, "n_qualified"]):
-        ax.annotate(f"no model\n({int(nq)} qualified)", (xi, 0.0), ha="center", va="bottom", fontsize=7,
-                    color="tab:red")
+        ax.annotate(
+            f"no model\n({int(nq)} qualified)", (xi, 0.0), ha="center", va="bottom", fontsize=7, color="tab:red"
+        )
     ax.set_xlim(x.min() - 0.05 * np.ptp(x) - 0.5, x.max() + 0.05 * np.ptp(x) + 0.5)  # gains without a model too
     ax.set_xlabel("auditory feedback gain g (1/s)")
     ax.set_ylabel("vowel effect on DR ([i] − [ɑ])")

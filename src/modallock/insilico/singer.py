@@ -38,7 +38,6 @@ import pandas as pd
 from ..simulator.controls import PitchSchedule
 from ..simulator.model import VowelModel, deep_merge, load_vowel, variant_config
 from ..simulator.status import SimulationUnstable
-from ..simulator.tracking import cycle_f0
 from .controller import AuditoryController
 
 #: Mixed into every seed so that the singers' draws differ from the synthetic cohort's.
@@ -48,8 +47,16 @@ SEED_SALT = 0x51A6
 #: wherever the folds complete a cycle; ``lip_level_db`` the clean lip signal's level and
 #: ``opening_amplitude_mm`` the folds' half peak-to-peak opening, from which any other
 #: convention of a voice's end can be computed.
-TRUTH_COLUMNS = ("trial", "time_s", "intention_hz", "f_tilde_hz", "f0_hz", "cycle_f0_hz", "lip_level_db",
-                 "opening_amplitude_mm")
+TRUTH_COLUMNS = (
+    "trial",
+    "time_s",
+    "intention_hz",
+    "f_tilde_hz",
+    "f0_hz",
+    "cycle_f0_hz",
+    "lip_level_db",
+    "opening_amplitude_mm",
+)
 VOWELS = ("i", "a")
 
 
@@ -103,7 +110,7 @@ def running_cycles(opening: np.ndarray, dt: float, smooth_s: float) -> tuple[np.
     c = np.concatenate([[0.0], np.cumsum(d)])
     mean = (c[n:] - c[:-n]) / n  # mean of d[i : i + n], centred at i + (n - 1)/2
     lo = (n - 1) // 2
-    y = d[lo:lo + len(mean)] - mean
+    y = d[lo : lo + len(mean)] - mean
     idx = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
     if len(idx) < 2:
         return np.array([]), np.array([])
@@ -131,8 +138,11 @@ def cycle_truth(opening: np.ndarray, dt: float, grid_s: np.ndarray, window_s: fl
     tc, fc = running_cycles(opening, dt, window_s)
     half = max(1, int(round(window_s / dt / 2)))
     idx = np.clip(np.round(grid_s / dt).astype(int), 0, len(opening) - 1)
-    amp = np.array([0.5 * np.ptp(opening[max(0, i - half): i + half + 1]) for i in idx]) if len(opening) else \
-        np.full(len(grid_s), np.nan)
+    amp = (
+        np.array([0.5 * np.ptp(opening[max(0, i - half) : i + half + 1]) for i in idx])
+        if len(opening)
+        else np.full(len(grid_s), np.nan)
+    )
     out = np.full(len(grid_s), np.nan)
     if len(tc) < 2:
         return out, amp
@@ -184,8 +194,16 @@ class TrialRun:
     unstable: str = ""
 
 
-def perform_trial(model: VowelModel, sim: dict, ctrl: AuditoryController, pitch, trial: int,
-                  heard_cfg: dict, truth_cfg: dict, counter_pressure: bool = True) -> TrialRun:
+def perform_trial(
+    model: VowelModel,
+    sim: dict,
+    ctrl: AuditoryController,
+    pitch,
+    trial: int,
+    heard_cfg: dict,
+    truth_cfg: dict,
+    counter_pressure: bool = True,
+) -> TrialRun:
     """Simulate one trial of ``pitch`` (a :class:`~modallock.synthetic.voice.TrialPitch`)
     under ``ctrl``; see the module docstring.
 
@@ -199,18 +217,18 @@ def perform_trial(model: VowelModel, sim: dict, ctrl: AuditoryController, pitch,
     (:class:`SimulationUnstable`) leaves the rest of the trial silent; ``unstable`` says why.
     """
     dt = model.dt
-    step = float(pitch.time_s[1] - pitch.time_s[0])
     n_c = int(round(ctrl.interval_s / dt))
     if abs(n_c * dt - ctrl.interval_s) > 1e-9 * ctrl.interval_s:
-        raise ValueError(f"insilico.control_interval_s = {ctrl.interval_s} s is not a whole number of "
-                         f"simulator.dt_s = {dt} s")
+        raise ValueError(
+            f"insilico.control_interval_s = {ctrl.interval_s} s is not a whole number of simulator.dt_s = {dt} s"
+        )
     voiced = np.flatnonzero(np.isfinite(pitch.f0_hz))
     ja, jb = int(voiced[0]), int(voiced[-1])
     t0, t1 = float(pitch.time_s[ja]), float(pitch.time_s[jb])
     n_int = int(np.ceil((t1 - t0) / ctrl.interval_s - 1e-9))
     n_steps = n_int * n_c
     t_steps = t0 + dt * np.arange(n_steps + 1)
-    log_int = np.interp(t_steps, pitch.time_s[ja:jb + 1], np.log(pitch.f0_hz[ja:jb + 1]))
+    log_int = np.interp(t_steps, pitch.time_s[ja : jb + 1], np.log(pitch.f0_hz[ja : jb + 1]))
     intention = np.exp(log_int)
     ctrl.reset()
     # pre-roll at the first intended pitch (feed-forward), discarded
@@ -232,7 +250,7 @@ def perform_trial(model: VowelModel, sim: dict, ctrl: AuditoryController, pitch,
         p_prev = p_first
         for k in range(n_int):
             sl = slice(k * n_c, (k + 1) * n_c)
-            p_seg = ctrl.p_of(intention[k * n_c + 1:(k + 1) * n_c + 1])
+            p_seg = ctrl.p_of(intention[k * n_c + 1 : (k + 1) * n_c + 1])
             out = run.advance(np.concatenate([[p_prev], p_seg]))
             opening[sl], lip[sl], p_applied[sl] = out[:, 0], out[:, 2], p_seg
             p_prev = float(p_seg[-1])
@@ -240,9 +258,9 @@ def perform_trial(model: VowelModel, sim: dict, ctrl: AuditoryController, pitch,
                 ctrl.update(intention[(k + 1) * n_c], np.nan)
                 continue
             start = max(0, (k + 1) * n_c - hw)
-            heard = opening[start:(k + 1) * n_c]
+            heard = opening[start : (k + 1) * n_c]
             if len(heard) < hw:  # the first intervals: the pre-roll's end is heard too
-                heard = np.concatenate([opening_tail[len(heard) - hw:], heard])
+                heard = np.concatenate([opening_tail[len(heard) - hw :], heard])
             ctrl.update(intention[(k + 1) * n_c], heard_f0(heard, dt, min_amp, smooth))
     except SimulationUnstable as exc:  # the rest of the trial is silent; said in subject.json and the log
         unstable = str(exc)
@@ -269,10 +287,19 @@ def perform_trial(model: VowelModel, sim: dict, ctrl: AuditoryController, pitch,
     level[inside] = lip_level_db(sound, dt, rel[inside], float(truth_cfg["level_window_s"]))
     voiced = inside & np.isfinite(cycle_f0) & voiced_by_level(level, float(truth_cfg["silence_threshold"]))
     f0[voiced] = cycle_f0[voiced]
-    truth = pd.DataFrame({"trial": int(trial), "time_s": np.round(grid, 9), "intention_hz": pitch.f0_hz,
-                          "f_tilde_hz": f_tilde, "f0_hz": f0, "cycle_f0_hz": cycle_f0,
-                          "lip_level_db": np.where(np.isneginf(level), -999.0, level),
-                          "opening_amplitude_mm": amplitude}, columns=list(TRUTH_COLUMNS))
+    truth = pd.DataFrame(
+        {
+            "trial": int(trial),
+            "time_s": np.round(grid, 9),
+            "intention_hz": pitch.f0_hz,
+            "f_tilde_hz": f_tilde,
+            "f0_hz": f0,
+            "cycle_f0_hz": cycle_f0,
+            "lip_level_db": np.where(np.isneginf(level), -999.0, level),
+            "opening_amplitude_mm": amplitude,
+        },
+        columns=list(TRUTH_COLUMNS),
+    )
     return TrialRun(start_s=t0, lip_pressure_pa=sound, sample_rate_hz=1.0 / dt, truth=truth, unstable=unstable)
 
 
@@ -289,8 +316,9 @@ def intention_config(synthetic_cfg: dict) -> dict:
     return deep_merge(synthetic_cfg, {"locking": {"probability": 0.0}})
 
 
-def sing_session(trial_list: pd.DataFrame, seed: int, gain_per_s: float, config: dict,
-                 calibration: pd.DataFrame, log=None) -> dict:
+def sing_session(
+    trial_list: pd.DataFrame, seed: int, gain_per_s: float, config: dict, calibration: pd.DataFrame, log=None
+) -> dict:
     """One virtual singer's whole session at feedback gain ``gain_per_s`` (in memory).
 
     Parameters
@@ -332,19 +360,32 @@ def sing_session(trial_list: pd.DataFrame, seed: int, gain_per_s: float, config:
     fs = int(rec["sample_rate_hz"])
     trials = schedule(trial_list, config["stimuli"], config["session"])
     stim_fs = int(config["stimuli"]["sample_rate_hz"])
-    n_total = int(round(schedule_samples(trial_list, config["stimuli"], config["session"]).attrs["n_samples"]
-                        * fs / stim_fs))
+    n_total = int(
+        round(schedule_samples(trial_list, config["stimuli"], config["session"]).attrs["n_samples"] * fs / stim_fs)
+    )
     audio = np.zeros(n_total)
     truths, unstable = [], []
     for row in trials.itertuples(index=False):
         rng = np.random.default_rng([SEED_SALT, int(seed), 2, int(row.trial)])
         spec = GlideSpec.from_config(config["stimuli"], row.direction, row.speed)
         pitch = trial_pitch(rng, performer, row.vowel, spec, "glide", syn)
-        ctrl = AuditoryController(schedule_from(calibration, row.direction), float(gain_per_s),
-                                  float(ins["delay_s"]), float(ins["control_interval_s"]),
-                                  float(ins["max_correction_cents"]))
-        run = perform_trial(models[row.vowel], sim, ctrl, pitch, int(row.trial), ins.get("heard"), truth_cfg,
-                            bool(ins["counter_pressure"]))
+        ctrl = AuditoryController(
+            schedule_from(calibration, row.direction),
+            float(gain_per_s),
+            float(ins["delay_s"]),
+            float(ins["control_interval_s"]),
+            float(ins["max_correction_cents"]),
+        )
+        run = perform_trial(
+            models[row.vowel],
+            sim,
+            ctrl,
+            pitch,
+            int(row.trial),
+            ins.get("heard"),
+            truth_cfg,
+            bool(ins["counter_pressure"]),
+        )
         if run.unstable:
             unstable.append({"trial": int(row.trial), "message": run.unstable})
             if log:
@@ -352,23 +393,39 @@ def sing_session(trial_list: pd.DataFrame, seed: int, gain_per_s: float, config:
         x = resample(run.lip_pressure_pa, run.sample_rate_hz, fs)
         start = int(round((float(row.glide_onset_s) + run.start_s) * fs))
         if start < 0 or start + len(x) > n_total:
-            raise ValueError(f"trial {row.trial}: the voice runs outside the session; lengthen "
-                             f"session.inter_trial_pause_s or shorten synthetic.voice.tail_s")
-        audio[start:start + len(x)] += x
+            raise ValueError(
+                f"trial {row.trial}: the voice runs outside the session; lengthen "
+                f"session.inter_trial_pause_s or shorten synthetic.voice.tail_s"
+            )
+        audio[start : start + len(x)] += x
         truths.append(run.truth)
-    pcm = finish_session_audio(audio, rec["peak_amplitude"], rec["noise_floor_dbfs"],
-                               np.random.default_rng([SEED_SALT, int(seed), 3]))
-    subject = {"seed": int(seed), "gain_per_s": float(gain_per_s), "delay_s": float(ins["delay_s"]),
-               "control_interval_s": float(ins["control_interval_s"]), "source": ins["source"],
-               "counter_pressure": bool(ins["counter_pressure"]),
-               "sample_rate_hz": fs, "voice": asdict(voice), "performance": performer.to_dict(),
-               "unstable_trials": unstable}
-    return {"audio": pcm, "sample_rate_hz": fs, "trials": trials, "truth": pd.concat(truths, ignore_index=True),
-            "subject": subject}
+    pcm = finish_session_audio(
+        audio, rec["peak_amplitude"], rec["noise_floor_dbfs"], np.random.default_rng([SEED_SALT, int(seed), 3])
+    )
+    subject = {
+        "seed": int(seed),
+        "gain_per_s": float(gain_per_s),
+        "delay_s": float(ins["delay_s"]),
+        "control_interval_s": float(ins["control_interval_s"]),
+        "source": ins["source"],
+        "counter_pressure": bool(ins["counter_pressure"]),
+        "sample_rate_hz": fs,
+        "voice": asdict(voice),
+        "performance": performer.to_dict(),
+        "unstable_trials": unstable,
+    }
+    return {
+        "audio": pcm,
+        "sample_rate_hz": fs,
+        "trials": trials,
+        "truth": pd.concat(truths, ignore_index=True),
+        "subject": subject,
+    }
 
 
-def write_singer(folder, trial_list_csv, seed: int, gain_per_s: float, config: dict, calibration_csv,
-                 log=None) -> dict[str, Path]:
+def write_singer(
+    folder, trial_list_csv, seed: int, gain_per_s: float, config: dict, calibration_csv, log=None
+) -> dict[str, Path]:
     """Sing a session and write ``session.wav``, ``trials.csv``, ``truth.csv``, ``subject.json`` into ``folder``."""
     import soundfile as sf
 

@@ -21,8 +21,9 @@ from .labels import gain_label
 log = logging.getLogger(__name__)
 
 
-def run_sing(folder, trial_list_csv, seed: int, gain_per_s: float, config: dict, calibration_csv,
-             logger: logging.Logger = log) -> None:
+def run_sing(
+    folder, trial_list_csv, seed: int, gain_per_s: float, config: dict, calibration_csv, logger: logging.Logger = log
+) -> None:
     """Rule ``insilico_sing``: one singer's session at one gain, in the recordings contract."""
     from .singer import write_singer
 
@@ -63,18 +64,34 @@ def run_stats(glides_csv, out: dict, stats_cfg: dict, logger: logging.Logger = l
             _empty(out[key], LME_COLUMNS if key == "lme" else ("term",), str(exc))
 
 
-def run_compensation(gains: list, delay_s: float, glides_csvs: list, subjects_csvs: list, lme_csvs: list,
-                     truth_csvs: dict, trials_csvs: dict, jumps_cfg: dict, power_cfg: dict, paper_effect: float,
-                     paper_se: float, out_csv, out_png, logger: logging.Logger = log) -> pd.DataFrame:
+def run_compensation(
+    gains: list,
+    delay_s: float,
+    glides_csvs: list,
+    subjects_csvs: list,
+    lme_csvs: list,
+    truth_csvs: dict,
+    trials_csvs: dict,
+    jumps_cfg: dict,
+    power_cfg: dict,
+    paper_effect: float,
+    paper_se: float,
+    out_csv,
+    out_png,
+    logger: logging.Logger = log,
+) -> pd.DataFrame:
     """Rule ``insilico_compensation``: ``compensation.csv`` and its figure from every gain's
     ``glides/all.csv``, ``subjects.csv``, ``stats/lme.csv`` and the singers' ``truth.csv``
     (``truth_csvs`` and ``trials_csvs``: gain label -> list of paths)."""
     from .compensation import COMPENSATION_COLUMNS, compensation_row
     from .figures import plot_compensation
 
-    rows = [compensation_row(g, delay_s, gc, sc, lc, truth_csvs[gain_label(g)], trials_csvs[gain_label(g)],
-                             jumps_cfg, power_cfg)
-            for g, gc, sc, lc in zip(gains, glides_csvs, subjects_csvs, lme_csvs)]
+    rows = [
+        compensation_row(
+            g, delay_s, gc, sc, lc, truth_csvs[gain_label(g)], trials_csvs[gain_label(g)], jumps_cfg, power_cfg
+        )
+        for g, gc, sc, lc in zip(gains, glides_csvs, subjects_csvs, lme_csvs)
+    ]
     table = pd.DataFrame(rows, columns=list(COMPENSATION_COLUMNS))
     Path(out_csv).parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(out_csv, index=False, float_format="%.6f")

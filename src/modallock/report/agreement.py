@@ -41,7 +41,7 @@ def printed_unit(text) -> float:
     if not m:
         raise ValueError(f"not a printed number: {text!r}")
     decimals = len(m.group(2) or "")
-    return 10.0 ** -decimals
+    return 10.0**-decimals
 
 
 def paper_se(sampling_se: float, printed) -> float:

@@ -22,9 +22,18 @@ from pathlib import Path
 #: The executables tried, in order (Debian's package is ``chromium``).
 CHROMIUM_NAMES = ("chromium", "chromium-browser", "google-chrome")
 #: Chromium's flags for an offline, headless, throw-away run.
-FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--hide-scrollbars", "--mute-audio")
+FLAGS = (
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--hide-scrollbars",
+    "--mute-audio",
+)
 #: Milliseconds of virtual time the page's scripts get before the DOM is read (the report's
 #: React app renders its landing page within a second or two; project choice, with margin).
 VIRTUAL_TIME_MS = 20000
@@ -46,12 +55,14 @@ def find_chromium() -> str | None:
 def _run(args: list[str]) -> subprocess.CompletedProcess:
     chromium = find_chromium()
     if chromium is None:
-        raise FileNotFoundError(f"no Chromium on PATH (tried {', '.join(CHROMIUM_NAMES)}); on Debian: "
-                                "apt-get install chromium")
+        raise FileNotFoundError(
+            f"no Chromium on PATH (tried {', '.join(CHROMIUM_NAMES)}); on Debian: apt-get install chromium"
+        )
     with tempfile.TemporaryDirectory(prefix="modallock-chromium-") as profile:
         cmd = [chromium, *FLAGS, f"--user-data-dir={profile}", f"--virtual-time-budget={VIRTUAL_TIME_MS}", *args]
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S,
-                              env={**os.environ, "HOME": profile})
+        proc = subprocess.run(
+            cmd, capture_output=True, text=True, timeout=TIMEOUT_S, env={**os.environ, "HOME": profile}
+        )
     if proc.returncode != 0:
         raise RuntimeError(f"chromium failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr[-3000:]}")
     return proc

@@ -53,17 +53,25 @@ def plot_dr_by_condition(glides_csv: str | Path, out_png: str | Path, ncols: int
         mine = used[used["subject"] == subject]
         data = []
         for c, label in zip(CONDITIONS, labels):
-            dr = mine[(mine.vowel == c.vowel) & (mine.direction == c.direction) & (mine.speed == c.speed)]["dr"].dropna()
+            dr = mine[(mine.vowel == c.vowel) & (mine.direction == c.direction) & (mine.speed == c.speed)][
+                "dr"
+            ].dropna()
             data.append(dr.to_numpy())
             rows.append((subject, label, len(dr), float(dr.median()) if len(dr) else np.nan))
         ax.boxplot(data, widths=0.6, showfliers=True, flierprops={"markersize": 2})
         for k, d in enumerate(data, start=1):
-            ax.plot(np.full(len(d), k) + np.linspace(-0.15, 0.15, len(d)), d, ".", ms=2,
-                    color="tab:red" if CONDITIONS[k - 1].vowel == "i" else "tab:blue", alpha=0.6)
+            ax.plot(
+                np.full(len(d), k) + np.linspace(-0.15, 0.15, len(d)),
+                d,
+                ".",
+                ms=2,
+                color="tab:red" if CONDITIONS[k - 1].vowel == "i" else "tab:blue",
+                alpha=0.6,
+            )
         ax.axhline(NOMINAL_DR, color="0.5", lw=0.7, ls="--")
         ax.set_title(subject, fontsize=9)
         ax.set_xticks(range(1, len(labels) + 1), labels, rotation=70, fontsize=6)
-    for ax in list(axes.flat)[len(subjects):]:
+    for ax in list(axes.flat)[len(subjects) :]:
         ax.axis("off")
     for ax in axes[:, 0]:
         ax.set_ylabel("DR")
@@ -98,18 +106,31 @@ def plot_predicted_vs_observed(predicted_csv: str | Path, table1_csv: str | Path
         name = f"predicted_dr_{source}" if source else "predicted_dr"
         part = predicted[predicted["source"] == source][keys + ["dr"]].rename(columns={"dr": name})
         table = table.merge(part, on=keys, how="left")
-    table = (
-        table.merge(observed[keys + ["mean", "sd"]].rename(columns={"mean": "observed_mean", "sd": "observed_sd"}), on=keys, how="left")
-        .merge(paper[keys + ["mean_dr"]].rename(columns={"mean_dr": "paper_mean"}), on=keys, how="left")
-    )
+    table = table.merge(
+        observed[keys + ["mean", "sd"]].rename(columns={"mean": "observed_mean", "sd": "observed_sd"}),
+        on=keys,
+        how="left",
+    ).merge(paper[keys + ["mean_dr"]].rename(columns={"mean_dr": "paper_mean"}), on=keys, how="left")
     x = np.arange(len(table))
     fig, ax = plt.subplots(figsize=(8, 3.8))
-    ax.errorbar(x - 0.15, table["observed_mean"], yerr=table["observed_sd"], fmt="o", capsize=3, label="observed (this run), mean ± SD")
+    ax.errorbar(
+        x - 0.15,
+        table["observed_mean"],
+        yerr=table["observed_sd"],
+        fmt="o",
+        capsize=3,
+        label="observed (this run), mean ± SD",
+    )
     ax.plot(x, table["paper_mean"], "s", color="k", label="paper, Table 1 mean")
     for k, source in enumerate(sources):
         name = f"predicted_dr_{source}" if source else "predicted_dr"
-        ax.plot(x + 0.15 + 0.1 * k, table[name], "D^v"[k % 3], color=("tab:red", "tab:green", "tab:purple")[k % 3],
-                label=f"simulator prediction ({source})" if source else "simulator prediction")
+        ax.plot(
+            x + 0.15 + 0.1 * k,
+            table[name],
+            "D^v"[k % 3],
+            color=("tab:red", "tab:green", "tab:purple")[k % 3],
+            label=f"simulator prediction ({source})" if source else "simulator prediction",
+        )
     ax.axhline(NOMINAL_DR, color="0.5", lw=0.7, ls="--")
     ax.set_xticks(x, [condition_label(*r) for r in table[keys].itertuples(index=False)], rotation=30, fontsize=8)
     ax.set_ylabel("DR")
@@ -141,9 +162,13 @@ def plot_locking_sketch(rise_csv: str | Path, fall_csv: str | Path, jumps_csv: s
         ax.plot(t, part["f0_hz"], color="tab:red", lw=2.2, label="$f_0$ (simulated output)" if k == 0 else None)
         glide = part["glide"].iloc[0]
         if glide in jumps.index and np.isfinite(jumps.loc[glide, "phi_hz"]):
-            ax.text(shift + 0.05, 0.93, f"{glide}: φ = {jumps.loc[glide, 'phi_hz']:.0f} Hz, "
-                    f"locked {jumps.loc[glide, 'lock_duration_s']:.2f} s",
-                    transform=ax.get_xaxis_transform(), fontsize=7)
+            ax.text(
+                shift + 0.05,
+                0.93,
+                f"{glide}: φ = {jumps.loc[glide, 'phi_hz']:.0f} Hz, locked {jumps.loc[glide, 'lock_duration_s']:.2f} s",
+                transform=ax.get_xaxis_transform(),
+                fontsize=7,
+            )
     f1 = float(jumps.loc[rise["glide"].iloc[0], "f1_hz"])
     ax.axhline(f1, color="tab:blue", ls="--", lw=0.8, label=f"$F_1$ = {f1:.0f} Hz")
     ax.axvline(offset, color="0.7", lw=0.5)
@@ -155,8 +180,9 @@ def plot_locking_sketch(rise_csv: str | Path, fall_csv: str | Path, jumps_csv: s
     plt.close(fig)
 
 
-def plot_f0_vs_command(simulated_csvs: list, jumps_csv: str | Path, peer_csvs: list, out_path: str | Path,
-                       ncols: int = 3) -> pd.DataFrame:
+def plot_f0_vs_command(
+    simulated_csvs: list, jumps_csv: str | Path, peer_csvs: list, out_path: str | Path, ncols: int = 3
+) -> pd.DataFrame:
     """f0 against the command for every simulator source and every peer run, F1 marked.
 
     One panel per ``source`` found in the simulated trajectories (``glide, source, f_tilde_hz,
@@ -189,7 +215,8 @@ def plot_f0_vs_command(simulated_csvs: list, jumps_csv: str | Path, peer_csvs: l
         traj = pd.read_csv(path)
         for _, glide in traj.groupby("glide", sort=False):
             panels.setdefault(f"VocalTractLab, run “{glide['run'].iloc[0]}”", []).append(
-                (glide, float(glide["f1_hz"].iloc[0])))
+                (glide, float(glide["f1_hz"].iloc[0]))
+            )
     if not panels:
         raise ValueError("no simulated trajectories to draw")
     n = len(panels)
@@ -209,14 +236,26 @@ def plot_f0_vs_command(simulated_csvs: list, jumps_csv: str | Path, peer_csvs: l
             direction = str(g["direction"].iloc[0])
             color = "tab:red" if direction == "rise" else "tab:blue"
             voiced = float(np.isfinite(g["f0_hz"].to_numpy(float)).mean())
-            ax.plot(g["f_tilde_hz"], g["f0_hz"], color=color, lw=1.3,
-                    label=f"{direction} ({g['glide'].iloc[0]}), voiced {100 * voiced:.0f} %")
+            ax.plot(
+                g["f_tilde_hz"],
+                g["f0_hz"],
+                color=color,
+                lw=1.3,
+                label=f"{direction} ({g['glide'].iloc[0]}), voiced {100 * voiced:.0f} %",
+            )
             if voiced == 0:
                 silent.append(str(g["glide"].iloc[0]))
             drawn.append((title, g["glide"].iloc[0], direction, len(g), voiced, f1))
         if silent:  # an empty panel would read as a drawing error
-            ax.text(0.5, 0.3, "no phonation on " + ", ".join(silent) + "\n(f0 undefined on every frame)",
-                    transform=ax.transAxes, ha="center", fontsize=10, color="0.3")
+            ax.text(
+                0.5,
+                0.3,
+                "no phonation on " + ", ".join(silent) + "\n(f0 undefined on every frame)",
+                transform=ax.transAxes,
+                ha="center",
+                fontsize=10,
+                color="0.3",
+            )
         ax.set_title(title, fontsize=11)
         ax.set_xlabel(r"command $\tilde{f}_0$ (Hz)", fontsize=10)
         ax.set_ylabel("f0 of the output (Hz)", fontsize=10)

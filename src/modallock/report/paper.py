@@ -78,7 +78,9 @@ def compare_table1(project: pd.DataFrame, z_within: float | None = None) -> pd.D
     )
     if z_within is None:
         return out
-    se = [ag.paper_se(ag.se_of_mean(sd, n), text) for sd, n, text in zip(paper["sd_dr"], paper["n"], printed["mean_dr"])]
+    se = [
+        ag.paper_se(ag.se_of_mean(sd, n), text) for sd, n, text in zip(paper["sd_dr"], paper["n"], printed["mean_dr"])
+    ]
     judged = [ag.verdict(p, q, e, z_within) for p, q, e in zip(merged["mean"], merged["mean_dr"], se)]
     out["paper_se"] = [round(e, 4) for e in se]
     for name, values in _judged(judged).items():
@@ -101,7 +103,9 @@ def compare_table2(project: pd.DataFrame, z_within: float) -> pd.DataFrame:
         out[f"project_{column}"] = merged[f"{column}_project"].round(4 if column != "df" else 0)
     se = [ag.paper_se(e, text) for e, text in zip(paper["std_error"], printed["estimate"])]
     out["paper_se"] = [round(e, 4) for e in se]
-    judged = [ag.verdict(p, q, e, z_within) for p, q, e in zip(merged["estimate_project"], merged["estimate_paper"], se)]
+    judged = [
+        ag.verdict(p, q, e, z_within) for p, q, e in zip(merged["estimate_project"], merged["estimate_paper"], se)
+    ]
     for name, values in _judged(judged).items():
         out[name] = values
     return out
@@ -117,7 +121,9 @@ def compare_ttests(project: pd.DataFrame, z_within: float) -> pd.DataFrame:
     """
     paper = paper_values("ttests")
     merged = paper.merge(project, on="test", how="left", suffixes=("_paper", "_project"), validate="one_to_one")
-    judged = [_judge_t(text, df, t, z_within) for text, df, t in zip(paper["t_reported"], paper["df"], merged["statistic"])]
+    judged = [
+        _judge_t(text, df, t, z_within) for text, df, t in zip(paper["t_reported"], paper["df"], merged["statistic"])
+    ]
     return pd.DataFrame(
         {
             "test": merged["test"],
@@ -141,8 +147,10 @@ def _judge_t(printed, df, project_t, z_within: float) -> tuple[float, str, str]:
     bound = str(printed).replace(" ", "")
     if bound.startswith("|t|<") and ag.printed_value(bound[4:]) is not None and not ag.is_missing(project_t):
         meets = abs(float(project_t)) < ag.printed_value(bound[4:])
-        return ag.not_comparable(f"the paper gives only the bound {printed}; the project's |t| = "
-                                 f"{abs(float(project_t)):.2f} {'meets' if meets else 'does not meet'} it")
+        return ag.not_comparable(
+            f"the paper gives only the bound {printed}; the project's |t| = "
+            f"{abs(float(project_t)):.2f} {'meets' if meets else 'does not meet'} it"
+        )
     return ag.not_comparable(f"the paper gives only {printed}")
 
 
@@ -157,9 +165,12 @@ def compare_montecarlo(project: pd.DataFrame, z_within: float) -> pd.DataFrame:
     merged = paper.merge(project, on=["mu_hz", "sigma_hz", "jump_hz"], how="left", suffixes=("_paper", "_project"))
     se_mean = [ag.paper_se(ag.se_of_mean(sd, n), t) for sd, n, t in zip(paper["sd_dr"], paper["n"], printed["mean_dr"])]
     se_sd = [ag.paper_se(ag.se_of_sd(sd, n), t) for sd, n, t in zip(paper["sd_dr"], paper["n"], printed["sd_dr"])]
-    mean_judged = [ag.verdict(p, q, e, z_within) for p, q, e in
-                   zip(merged["mean_dr_project"], merged["mean_dr_paper"], se_mean)]
-    sd_judged = [ag.verdict(p, q, e, z_within) for p, q, e in zip(merged["sd_dr_project"], merged["sd_dr_paper"], se_sd)]
+    mean_judged = [
+        ag.verdict(p, q, e, z_within) for p, q, e in zip(merged["mean_dr_project"], merged["mean_dr_paper"], se_mean)
+    ]
+    sd_judged = [
+        ag.verdict(p, q, e, z_within) for p, q, e in zip(merged["sd_dr_project"], merged["sd_dr_paper"], se_sd)
+    ]
     return pd.DataFrame(
         {
             "mu_hz": merged["mu_hz"],
@@ -168,9 +179,9 @@ def compare_montecarlo(project: pd.DataFrame, z_within: float) -> pd.DataFrame:
             "paper_sd_dr": merged["sd_dr_paper"],
             "project_sd_dr": merged["sd_dr_project"].round(4),
             "max_abs_diff": (
-                (merged["mean_dr_project"] - merged["mean_dr_paper"]).abs().combine(
-                    (merged["sd_dr_project"] - merged["sd_dr_paper"]).abs(), max
-                )
+                (merged["mean_dr_project"] - merged["mean_dr_paper"])
+                .abs()
+                .combine((merged["sd_dr_project"] - merged["sd_dr_paper"]).abs(), max)
             ).round(4),
             "paper_se_mean_dr": [round(e, 5) for e in se_mean],
             **_judged(mean_judged, "mean_"),

@@ -15,11 +15,21 @@ import json
 import platform
 import re
 import subprocess
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
 
-PACKAGES = ("numpy", "scipy", "pandas", "statsmodels", "numba", "snakemake", "praat-parselmouth", "soundfile", "matplotlib")
+PACKAGES = (
+    "numpy",
+    "scipy",
+    "pandas",
+    "statsmodels",
+    "numba",
+    "snakemake",
+    "praat-parselmouth",
+    "soundfile",
+    "matplotlib",
+)
 
 
 def config_hash(config: dict) -> str:
@@ -81,8 +91,10 @@ def read_lock(path: str | Path) -> tuple[str | None, dict[str, str]]:
             continue
         pin = re.fullmatch(r"([A-Za-z0-9][A-Za-z0-9._-]*)(\[[^]]*\])?\s*==\s*([^\s;#]+)\s*(;.*)?", line)
         if pin is None:
-            raise ValueError(f"{path}, line {number}: {line!r} is not an exact pin name==version; "
-                             f"regenerate the lock with python requirements/make_lock.py")
+            raise ValueError(
+                f"{path}, line {number}: {line!r} is not an exact pin name==version; "
+                f"regenerate the lock with python requirements/make_lock.py"
+            )
         pins[_canonical(pin.group(1))] = pin.group(3)
     return python, pins
 
@@ -126,7 +138,7 @@ def collect(config: dict, directory: str | Path = ".", lock_path: str | Path | N
         except metadata.PackageNotFoundError:
             versions[name] = None
     record = {
-        "created_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "created_utc": datetime.now(UTC).isoformat(timespec="seconds"),
         "git": git_state(directory),
         "config_sha256": config_hash(config),
         "versions": versions,

@@ -10,12 +10,17 @@ from __future__ import annotations
 import json
 import logging
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 log = logging.getLogger(__name__)
 
 
-def run_paper_comparison(table1_csv, lme_csv, ttests_csv, montecarlo_csv, out: dict[str, str | Path],
-                         z_within: float) -> None:
+def run_paper_comparison(
+    table1_csv, lme_csv, ttests_csv, montecarlo_csv, out: dict[str, str | Path], z_within: float
+) -> None:
     """Write ``table1``, ``table2``, ``ttests`` and ``montecarlo`` comparisons to the paths in ``out``.
 
     Every row carries ``z`` and its verdict (``z_within``: config ``report.agreement.z_within``).
@@ -36,8 +41,17 @@ def run_paper_comparison(table1_csv, lme_csv, ttests_csv, montecarlo_csv, out: d
     log.info("wrote %s", [str(out[name]) for name in tables])
 
 
-def run_headline(comparisons: dict[str, str | Path], jumps_csv, physics_csv, subjects_sheet, subjects_csv,
-                 glides_csv, report_cfg: dict, headline_csv, headline_html) -> "pd.DataFrame":
+def run_headline(
+    comparisons: dict[str, str | Path],
+    jumps_csv,
+    physics_csv,
+    subjects_sheet,
+    subjects_csv,
+    glides_csv,
+    report_cfg: dict,
+    headline_csv,
+    headline_html,
+) -> pd.DataFrame:
     """Rule ``report_headline``: the landing page's table (CSV) and its HTML fragment.
 
     ``comparisons``: the paths of ``table1``, ``table2``, ``ttests``, ``montecarlo`` (the
@@ -46,16 +60,25 @@ def run_headline(comparisons: dict[str, str | Path], jumps_csv, physics_csv, sub
     import pandas as pd
 
     from ..sheets import read_subjects
-    from .headline import cohort_sentence, headline_html as to_html, headline_table
+    from .headline import cohort_sentence, headline_table
+    from .headline import headline_html as to_html
 
     read = {name: pd.read_csv(path) for name, path in comparisons.items()}
-    table = headline_table(read["table1"], read["table2"], read["ttests"], read["montecarlo"],
-                           pd.read_csv(jumps_csv), pd.read_csv(physics_csv), report_cfg)
+    table = headline_table(
+        read["table1"],
+        read["table2"],
+        read["ttests"],
+        read["montecarlo"],
+        pd.read_csv(jumps_csv),
+        pd.read_csv(physics_csv),
+        report_cfg,
+    )
     cohort = cohort_sentence(read_subjects(subjects_sheet), pd.read_csv(subjects_csv), pd.read_csv(glides_csv))
     Path(headline_csv).parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(headline_csv, index=False)
     Path(headline_html).write_text(
-        to_html(table, cohort, report_cfg["decimals"], float(report_cfg["agreement"]["z_within"])), encoding="utf-8")
+        to_html(table, cohort, report_cfg["decimals"], float(report_cfg["agreement"]["z_within"])), encoding="utf-8"
+    )
     log.info("headline: %d rows, verdicts %s", len(table), table["verdict"].value_counts().to_dict())
     return table
 
@@ -68,8 +91,17 @@ def run_report_tables(csvs: dict[str, str | Path], htmls: dict[str, str | Path],
     log.info("wrote %d table pages", len(htmls))
 
 
-def run_report_figures(glides_csv, table1_csv, predicted_csv, sketch_rise_csv, sketch_fall_csv, jumps_csv,
-                       dr_by_condition_png, predicted_vs_observed_png, locking_sketch_png) -> None:
+def run_report_figures(
+    glides_csv,
+    table1_csv,
+    predicted_csv,
+    sketch_rise_csv,
+    sketch_fall_csv,
+    jumps_csv,
+    dr_by_condition_png,
+    predicted_vs_observed_png,
+    locking_sketch_png,
+) -> None:
     """DR per subject and condition; predicted vs observed DR; the locking sketch (three PNGs)."""
     from .figures import plot_dr_by_condition, plot_locking_sketch, plot_predicted_vs_observed
 

@@ -19,8 +19,19 @@ from ..design import IPA
 from .agreement import NOT_COMPARABLE, OUTSIDE, WITHIN
 
 #: Units named by a column's last word (``jump_from_hz`` -> Hz).
-UNITS = {"hz": "Hz", "s": "s", "mm": "mm", "pa": "Pa", "cents": "cents", "db": "dB", "w": "W", "m_s": "m/s",
-         "kg_s": "kg/s", "cm3_s": "cm³/s", "kg_m3": "kg/m³"}
+UNITS = {
+    "hz": "Hz",
+    "s": "s",
+    "mm": "mm",
+    "pa": "Pa",
+    "cents": "cents",
+    "db": "dB",
+    "w": "W",
+    "m_s": "m/s",
+    "kg_s": "kg/s",
+    "cm3_s": "cm³/s",
+    "kg_m3": "kg/m³",
+}
 
 #: CSS of every table page and of the landing page's table (one look throughout).
 TABLE_CSS = """
@@ -100,7 +111,7 @@ def format_cell(value, kind: str, decimals: dict) -> str:
         text = f"{x:.0f}" if x == round(x) else f"{x:g}"
     elif kind == "p":
         digits = int(decimals["p"])
-        text = f"< {10.0 ** -digits:.{digits}f}" if 0 <= x < 10.0 ** -digits else f"{x:.{digits}f}"
+        text = f"< {10.0**-digits:.{digits}f}" if 0 <= x < 10.0**-digits else f"{x:.{digits}f}"
     elif kind == "z":
         text = f"{x:+.{int(decimals['z'])}f}"
     elif kind == "general":
@@ -120,8 +131,9 @@ def cell_class(value, kind: str) -> str:
     return "num"
 
 
-def html_table(table: pd.DataFrame, decimals: dict, table_id: str | None = None,
-               section_column: str | None = None) -> str:
+def html_table(
+    table: pd.DataFrame, decimals: dict, table_id: str | None = None, section_column: str | None = None
+) -> str:
     """``table`` as an HTML ``<table class="ml-table">`` (headers with units, cells rounded).
 
     ``section_column``: rows are grouped under a full-width header row each time its value

@@ -54,8 +54,9 @@ class Check:
         return bool(np.isfinite(self.margin) and self.margin >= 0)
 
 
-def simulate_glides(sim_cfg: dict, names: tuple[str, ...] = ACCEPTANCE_GLIDES,
-                    calibration: pd.DataFrame | None = None) -> dict:
+def simulate_glides(
+    sim_cfg: dict, names: tuple[str, ...] = ACCEPTANCE_GLIDES, calibration: pd.DataFrame | None = None
+) -> dict:
     """Run the named glides: ``name -> (SimulationResult, trajectory, jumps row)``.
 
     ``calibration`` is the f̃0(P) table of :func:`~.glides.calibrate` (computed if None).
@@ -88,8 +89,7 @@ def sustain_ratio(res, sim_cfg: dict) -> float:
 def no_feedback_deviation(traj) -> tuple[float, int]:
     """Largest ``|f0/f̃0 − 1|`` and the number of unvoiced frames (``EDGE_FRAMES`` skipped at each end)."""
     inner = traj.iloc[EDGE_FRAMES:-EDGE_FRAMES]
-    return (float(np.nanmax(np.abs(inner["f0_hz"] / inner["f_tilde_hz"] - 1))),
-            int(inner["f0_hz"].isna().sum()))
+    return (float(np.nanmax(np.abs(inner["f0_hz"] / inner["f_tilde_hz"] - 1))), int(inner["f0_hz"].isna().sum()))
 
 
 def acceptance_checks(glides: dict, sim_cfg: dict) -> list[Check]:

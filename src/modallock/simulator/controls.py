@@ -58,7 +58,7 @@ class DampingController:
     beta_scale: float
 
     @classmethod
-    def from_config(cls, cfg: dict) -> "DampingController":
+    def from_config(cls, cfg: dict) -> DampingController:
         """From ``config['simulator']['damping_controller']``."""
         return cls(
             target_amplitude_m=cfg["target_amplitude_mm"] * 1e-3,
@@ -76,10 +76,19 @@ class DampingController:
         """Parameters for the compiled loop: a*, β_I, k_P, k_I, n_env, n_per_update, β_min, β_max, β_s."""
         n_env = max(1, int(round(self.envelope_s / dt)))
         n_blocks = max(1, int(round(self.update_s / (n_env * dt))))
-        return np.array([
-            self.target_amplitude_m, self.beta_initial, self.proportional_gain, self.integral_gain,
-            float(n_env), float(n_blocks), self.beta_min, self.beta_max, self.beta_scale,
-        ])
+        return np.array(
+            [
+                self.target_amplitude_m,
+                self.beta_initial,
+                self.proportional_gain,
+                self.integral_gain,
+                float(n_env),
+                float(n_blocks),
+                self.beta_min,
+                self.beta_max,
+                self.beta_scale,
+            ]
+        )
 
 
 @dataclass(frozen=True)
@@ -97,7 +106,9 @@ class PitchSchedule:
 
     def __post_init__(self):
         if np.any(np.diff(self.calib_f_tilde_hz) <= 0):
-            raise ValueError("f̃0(P) calibration is not increasing in P; recalibrate (results/simulation/calibration.csv)")
+            raise ValueError(
+                "f̃0(P) calibration is not increasing in P; recalibrate (results/simulation/calibration.csv)"
+            )
 
     def p_of(self, f_tilde_hz: np.ndarray) -> np.ndarray:
         """P giving ``f̃0`` (Hz): interpolation in (log f̃0, log P) of the calibration.

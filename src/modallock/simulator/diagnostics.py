@@ -62,19 +62,47 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
 from .folds import damping_ratio, modal_damping  # noqa: F401 - the fold damping helpers live with the folds
 from .status import SimulationUnstable
 from .tracking import steady_f0
 
 #: Columns of ``physics.csv``.
 PHYSICS_COLUMNS = (
-    "glide", "source", "vowel", "direction", "feedback", "duration_s", "p_sub_pa", "lung_power_w",
-    "tract_power_w", "power_ratio_mean", "power_ratio", "pc_rms_over_psub_max", "velocity_max_m_s",
-    "bernoulli_limit_m_s", "velocity_over_bernoulli_max", "velocity_over_drive_max", "transglottal_limit_m_s", "velocity_over_transglottal_max",
-    "fold_overlap_max_mm", "beta_min_kg_s", "beta_max_kg_s",
-    "damping_ratio_min", "damping_ratio_max", "damping_ratio_checked", "beta_limit_fraction", "chaos_f0_diff_hz",
-    "chaos_frames", "chaos_voicing_flips", "step_jump_diff_hz", "step_f0_diff_hz", "step_voicing_mismatch", "passes",
-    "failed", "operating_point",
+    "glide",
+    "source",
+    "vowel",
+    "direction",
+    "feedback",
+    "duration_s",
+    "p_sub_pa",
+    "lung_power_w",
+    "tract_power_w",
+    "power_ratio_mean",
+    "power_ratio",
+    "pc_rms_over_psub_max",
+    "velocity_max_m_s",
+    "bernoulli_limit_m_s",
+    "velocity_over_bernoulli_max",
+    "velocity_over_drive_max",
+    "transglottal_limit_m_s",
+    "velocity_over_transglottal_max",
+    "fold_overlap_max_mm",
+    "beta_min_kg_s",
+    "beta_max_kg_s",
+    "damping_ratio_min",
+    "damping_ratio_max",
+    "damping_ratio_checked",
+    "beta_limit_fraction",
+    "chaos_f0_diff_hz",
+    "chaos_frames",
+    "chaos_voicing_flips",
+    "step_jump_diff_hz",
+    "step_f0_diff_hz",
+    "step_voicing_mismatch",
+    "passes",
+    "failed",
+    "operating_point",
 )
 
 #: The limits of ``simulator.physics.limits``: (checked column, limit key), in the order
@@ -187,7 +215,7 @@ def self_oscillation(model, p: float, run_s: float, settle_s: float, feedback: b
         res = model.simulate(np.full(int(round(run_s / model.dt)) + 1, float(p)), feedback=feedback)
     except SimulationUnstable:
         return float("nan"), float("nan")
-    opening = res.opening_m[int(round(settle_s / model.dt)):]
+    opening = res.opening_m[int(round(settle_s / model.dt)) :]
     amplitude = 0.5 * float(np.ptp(opening)) * 1e3
     return amplitude, steady_f0(opening, model.dt) if amplitude > 0 else float("nan")
 
@@ -364,29 +392,36 @@ def glide_verdict(sig: GlideSignals, cfg: dict) -> dict:
     tract = interval_mean_power(sig.p_c, sig.flow)
     velocity = particle_velocity(sig.flow, sig.opening, sig.width_m, cfg["closed_below_mm"] * 1e-3)
     limit_v = bernoulli_limit(sig.p_sub, sig.rho)
-    zeta = (sig.damping_ratio if sig.damping_ratio is not None
-            else damping_ratio(sig.beta, sig.p, sig.mass, sig.stiffness))
+    zeta = (
+        sig.damping_ratio if sig.damping_ratio is not None else damping_ratio(sig.beta, sig.p, sig.mass, sig.stiffness)
+    )
     clip = sig.beta_clip_kg_s
     chaos, chaos_frames = chaos_difference(sig.f0, sig.f0_perturbed, limits["chaos_f0_diff_hz"])
     step_f0, step_voicing = track_difference(sig.f0, sig.f0_half_step, n_frames)
     row = {
-        "lung_power_w": lung, "tract_power_w": tract,
+        "lung_power_w": lung,
+        "tract_power_w": tract,
         "power_ratio_mean": tract / lung if lung > 0 else np.nan,
         "power_ratio": float(np.nanmax(power_ratios(sig.p_c, sig.flow, sig.p_sub, n_window))),
         "pc_rms_over_psub_max": float(windowed_rms(sig.p_c, n_window).max() / sig.p_sub),
-        "velocity_max_m_s": float(velocity.max()), "bernoulli_limit_m_s": limit_v,
+        "velocity_max_m_s": float(velocity.max()),
+        "bernoulli_limit_m_s": limit_v,
         "velocity_over_bernoulli_max": float(velocity.max() / limit_v),
         "velocity_over_drive_max": driven_velocity_ratio(velocity, sig.p_drive, sig.p_sub, sig.rho),
         "transglottal_limit_m_s": bernoulli_limit(sig.p_sub - min(0.0, float(sig.p_c.min())), sig.rho),
         "fold_overlap_max_mm": fold_overlap_max_mm(sig.opening),
-        "beta_min_kg_s": float(sig.beta.min()), "beta_max_kg_s": float(sig.beta.max()),
-        "damping_ratio_min": float(zeta.min()), "damping_ratio_max": float(zeta.max()),
+        "beta_min_kg_s": float(sig.beta.min()),
+        "beta_max_kg_s": float(sig.beta.max()),
+        "damping_ratio_min": float(zeta.min()),
+        "damping_ratio_max": float(zeta.max()),
         "damping_ratio_checked": bool(sig.damping_ratio_checked),
         "beta_limit_fraction": beta_limit_fraction(sig.beta, *(clip or (0.0, 0.0)), clip is not None),
-        "chaos_f0_diff_hz": chaos, "chaos_frames": chaos_frames,
+        "chaos_f0_diff_hz": chaos,
+        "chaos_frames": chaos_frames,
         "chaos_voicing_flips": voicing_flips(sig.f0, sig.f0_perturbed),
         "step_jump_diff_hz": step_difference(sig.jumps, sig.jumps_half_step),
-        "step_f0_diff_hz": step_f0, "step_voicing_mismatch": step_voicing,
+        "step_f0_diff_hz": step_f0,
+        "step_voicing_mismatch": step_voicing,
     }
     row["velocity_over_transglottal_max"] = float(velocity.max() / row["transglottal_limit_m_s"])
     failed = failed_limits(row, limits)
@@ -395,8 +430,18 @@ def glide_verdict(sig: GlideSignals, cfg: dict) -> dict:
     return row
 
 
-def glide_physics(res, model, spec, f0: np.ndarray, f0_perturbed: np.ndarray, f0_half_step: np.ndarray,
-                  jumps_row: dict, jumps_row_half_step: dict, cfg: dict, frame_step_s: float) -> dict:
+def glide_physics(
+    res,
+    model,
+    spec,
+    f0: np.ndarray,
+    f0_perturbed: np.ndarray,
+    f0_half_step: np.ndarray,
+    jumps_row: dict,
+    jumps_row_half_step: dict,
+    cfg: dict,
+    frame_step_s: float,
+) -> dict:
     """One row of ``physics.csv`` for a simulated glide.
 
     Parameters
@@ -430,18 +475,41 @@ def glide_physics(res, model, spec, f0: np.ndarray, f0_perturbed: np.ndarray, f0
     controller = glottis.controlled
     ctrl = model.controller
     sig = GlideSignals(
-        dt=res.dt, p_sub=model.p_sub, rho=model.rho, width_m=fp.width_m, mass=fp.mass, stiffness=fp.stiffness,
-        p_c=p_c, p_drive=p_c if glottis.sees_counter_pressure else np.zeros_like(p_c),
-        flow=res.glottal_flow_m3_s, opening=res.opening_m, beta=res.beta_kg_s, p=res.p,
+        dt=res.dt,
+        p_sub=model.p_sub,
+        rho=model.rho,
+        width_m=fp.width_m,
+        mass=fp.mass,
+        stiffness=fp.stiffness,
+        p_c=p_c,
+        p_drive=p_c if glottis.sees_counter_pressure else np.zeros_like(p_c),
+        flow=res.glottal_flow_m3_s,
+        opening=res.opening_m,
+        beta=res.beta_kg_s,
+        p=res.p,
         beta_clip_kg_s=(ctrl.beta_min, ctrl.beta_max) if controller else None,
-        damping_ratio_checked=not glottis.damping_ratio_by_construction, damping_ratio=glottis.damping_ratio(res),
-        frame_step_s=frame_step_s, f0=f0, f0_perturbed=f0_perturbed, f0_half_step=f0_half_step,
-        jumps=jumps_row, jumps_half_step=jumps_row_half_step)
-    row = {"glide": spec.name, "source": model.source, "vowel": spec.vowel, "direction": spec.direction,
-           "feedback": bool(spec.feedback), "duration_s": float(res.time_s[-1] - res.time_s[0] + res.dt),
-           "p_sub_pa": model.p_sub, **glide_verdict(sig, cfg)}
+        damping_ratio_checked=not glottis.damping_ratio_by_construction,
+        damping_ratio=glottis.damping_ratio(res),
+        frame_step_s=frame_step_s,
+        f0=f0,
+        f0_perturbed=f0_perturbed,
+        f0_half_step=f0_half_step,
+        jumps=jumps_row,
+        jumps_half_step=jumps_row_half_step,
+    )
+    row = {
+        "glide": spec.name,
+        "source": model.source,
+        "vowel": spec.vowel,
+        "direction": spec.direction,
+        "feedback": bool(spec.feedback),
+        "duration_s": float(res.time_s[-1] - res.time_s[0] + res.dt),
+        "p_sub_pa": model.p_sub,
+        **glide_verdict(sig, cfg),
+    }
     row["operating_point"] = operating_point(model)
     return row
+
 
 def operating_point(model) -> str:
     """What the glide's numbers were obtained with: the scalings, the folds and the damping law."""

@@ -93,8 +93,34 @@ class FoldParameters:
 
 
 @njit(cache=True)
-def fold_rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, drive, loss, p_c, m00, m01, m10, m11,
-             k00, k01, k10, k11, g, h0, aero_coef, moment_area, k_hertz):
+def fold_rhs(
+    x0,
+    x1,
+    x2,
+    x3,
+    x4,
+    x5,
+    x6,
+    x7,
+    p,
+    beta,
+    drive,
+    loss,
+    p_c,
+    m00,
+    m01,
+    m10,
+    m11,
+    k00,
+    k01,
+    k10,
+    k11,
+    g,
+    h0,
+    aero_coef,
+    moment_area,
+    k_hertz,
+):
     """Right-hand side of the folds' first-order system; returns the 8 derivatives.
 
     State ``x = (w11, w12, w21, w22, ẇ11, ẇ12, ẇ21, ẇ22)`` (m, m/s). ``m..`` are the
@@ -123,8 +149,9 @@ def fold_rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, drive, loss, p_c, m00, m01
 
 
 @njit(cache=True)
-def rk4_step(x, p0, pm, p1, beta, v_old, p_c, dt, mi, kk,
-             g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz):
+def rk4_step(
+    x, p0, pm, p1, beta, v_old, p_c, dt, mi, kk, g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz
+):
     """One classical RK4 step of the folds in place (P at the start, middle, end of the step).
 
     ``mi`` is the 2x2 inverse mass matrix (1/kg), ``kk`` the stiffness at P = 1 (N/m),
@@ -132,17 +159,66 @@ def rk4_step(x, p0, pm, p1, beta, v_old, p_c, dt, mi, kk,
     """
     drive = v_old + dt * p_sub / inertance
     loss = dt * c_g / inertance
-    a = (drive, loss, p_c, mi[0, 0], mi[0, 1], mi[1, 0], mi[1, 1], kk[0, 0], kk[0, 1], kk[1, 0], kk[1, 1],
-         g, h0, aero_coef, moment_area, k_hertz)
+    a = (
+        drive,
+        loss,
+        p_c,
+        mi[0, 0],
+        mi[0, 1],
+        mi[1, 0],
+        mi[1, 1],
+        kk[0, 0],
+        kk[0, 1],
+        kk[1, 0],
+        kk[1, 1],
+        g,
+        h0,
+        aero_coef,
+        moment_area,
+        k_hertz,
+    )
     x0, x1, x2, x3, x4, x5, x6, x7 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]
     h = 0.5 * dt
     a0, a1, a2, a3, a4, a5, a6, a7 = fold_rhs(x0, x1, x2, x3, x4, x5, x6, x7, p0, beta, *a)
-    b0, b1, b2, b3, b4, b5, b6, b7 = fold_rhs(x0 + h * a0, x1 + h * a1, x2 + h * a2, x3 + h * a3,
-                                              x4 + h * a4, x5 + h * a5, x6 + h * a6, x7 + h * a7, pm, beta, *a)
-    c0, c1, c2, c3, c4, c5, c6, c7 = fold_rhs(x0 + h * b0, x1 + h * b1, x2 + h * b2, x3 + h * b3,
-                                              x4 + h * b4, x5 + h * b5, x6 + h * b6, x7 + h * b7, pm, beta, *a)
-    e0, e1, e2, e3, e4, e5, e6, e7 = fold_rhs(x0 + dt * c0, x1 + dt * c1, x2 + dt * c2, x3 + dt * c3,
-                                              x4 + dt * c4, x5 + dt * c5, x6 + dt * c6, x7 + dt * c7, p1, beta, *a)
+    b0, b1, b2, b3, b4, b5, b6, b7 = fold_rhs(
+        x0 + h * a0,
+        x1 + h * a1,
+        x2 + h * a2,
+        x3 + h * a3,
+        x4 + h * a4,
+        x5 + h * a5,
+        x6 + h * a6,
+        x7 + h * a7,
+        pm,
+        beta,
+        *a,
+    )
+    c0, c1, c2, c3, c4, c5, c6, c7 = fold_rhs(
+        x0 + h * b0,
+        x1 + h * b1,
+        x2 + h * b2,
+        x3 + h * b3,
+        x4 + h * b4,
+        x5 + h * b5,
+        x6 + h * b6,
+        x7 + h * b7,
+        pm,
+        beta,
+        *a,
+    )
+    e0, e1, e2, e3, e4, e5, e6, e7 = fold_rhs(
+        x0 + dt * c0,
+        x1 + dt * c1,
+        x2 + dt * c2,
+        x3 + dt * c3,
+        x4 + dt * c4,
+        x5 + dt * c5,
+        x6 + dt * c6,
+        x7 + dt * c7,
+        p1,
+        beta,
+        *a,
+    )
     s = dt / 6.0
     x[0] = x0 + s * (a0 + 2.0 * b0 + 2.0 * c0 + e0)
     x[1] = x1 + s * (a1 + 2.0 * b1 + 2.0 * c1 + e1)

@@ -69,13 +69,15 @@ def calibrate(sim_cfg: dict, vowel: str | None = None) -> pd.DataFrame:
         log_p = lo + (hi - lo) * (u if direction == "rise" else 1.0 - u)
         res = model.simulate(np.exp(log_p), feedback=False)
         tc, fc = cycle_f0(res.opening_m[n_settle:], dt)
-        log_p_cycle = np.interp(tc, res.time_s[n_settle:] - res.time_s[n_settle], log_p[n_settle + 1:])
+        log_p_cycle = np.interp(tc, res.time_s[n_settle:] - res.time_s[n_settle], log_p[n_settle + 1 :])
         rows = []
         for a, b in zip(edges[:-1], edges[1:]):
             inside = (log_p_cycle >= a) & (log_p_cycle < b)
             if not inside.any():
-                raise RuntimeError(f"calibration ({direction}): no oscillation cycle for P in "
-                                   f"[{np.exp(a):.3g}, {np.exp(b):.3g}] (check simulator.damping_controller)")
+                raise RuntimeError(
+                    f"calibration ({direction}): no oscillation cycle for P in "
+                    f"[{np.exp(a):.3g}, {np.exp(b):.3g}] (check simulator.damping_controller)"
+                )
             rows.append((direction, float(np.exp(np.median(log_p_cycle[inside]))), float(np.median(fc[inside]))))
         table = pd.DataFrame(rows, columns=list(CALIBRATION_COLUMNS))
         if np.any(np.diff(table["f_tilde_hz"]) <= 0):
@@ -149,10 +151,16 @@ def paper_glides(sim_cfg: dict) -> dict[str, GlideSpec]:
     """The paper's simulated glides of ``simulator.glides`` (name -> spec)."""
     out = {}
     for name, g in sim_cfg["glides"].items():
-        out[name] = GlideSpec(name=name, vowel=g["vowel"], f_start_hz=float(g["f_start_hz"]),
-                              f_end_hz=float(g["f_end_hz"]), duration_s=float(g["duration_s"]),
-                              law=g.get("law", "linear"), feedback=bool(g["feedback"]),
-                              settle_from_hz=(float(g["settle_from_hz"]) if "settle_from_hz" in g else None))
+        out[name] = GlideSpec(
+            name=name,
+            vowel=g["vowel"],
+            f_start_hz=float(g["f_start_hz"]),
+            f_end_hz=float(g["f_end_hz"]),
+            duration_s=float(g["duration_s"]),
+            law=g.get("law", "linear"),
+            feedback=bool(g["feedback"]),
+            settle_from_hz=(float(g["settle_from_hz"]) if "settle_from_hz" in g else None),
+        )
     return out
 
 
@@ -171,9 +179,16 @@ def experiment_glides(stimuli_cfg: dict, vowel: str) -> dict[str, GlideSpec]:
             continue
         lo, hi = float(g["f_low_hz"]), float(g["f_high_hz"])
         start, end = (lo, hi) if cond.direction == "rise" else (hi, lo)
-        out[cond.label] = GlideSpec(name=cond.label, vowel=vowel, f_start_hz=start, f_end_hz=end,
-                                    duration_s=float(g["duration_s"][cond.speed]), law="log", feedback=True,
-                                    constant_s=float(g["constant_part_s"]))
+        out[cond.label] = GlideSpec(
+            name=cond.label,
+            vowel=vowel,
+            f_start_hz=start,
+            f_end_hz=end,
+            duration_s=float(g["duration_s"][cond.speed]),
+            law="log",
+            feedback=True,
+            constant_s=float(g["constant_part_s"]),
+        )
     return out
 
 
@@ -186,8 +201,9 @@ def every_glide(sim_cfg: dict, stimuli_cfg: dict) -> dict[str, GlideSpec]:
     return specs
 
 
-def run_glide(sim_cfg: dict, spec: GlideSpec, calibration: pd.DataFrame,
-              model: VowelModel | None = None) -> tuple[SimulationResult, np.ndarray]:
+def run_glide(
+    sim_cfg: dict, spec: GlideSpec, calibration: pd.DataFrame, model: VowelModel | None = None
+) -> tuple[SimulationResult, np.ndarray]:
     """Simulate ``spec``; return the result (pre-roll removed, time from 0) and f̃0 per step.
 
     The pre-roll -- ``simulator.settle_s`` at ``spec.settle_from_hz`` (default the first
@@ -212,17 +228,38 @@ def run_glide(sim_cfg: dict, spec: GlideSpec, calibration: pd.DataFrame,
     res = model.simulate(sched.p_of(f_tilde), feedback=spec.feedback)
     keep = slice(n_settle, None)
     out = SimulationResult(
-        time_s=res.time_s[keep] - n_settle * dt, p=res.p[keep], opening_m=res.opening_m[keep],
-        flow_velocity_m_s=res.flow_velocity_m_s[keep], glottal_flow_m3_s=res.glottal_flow_m3_s[keep],
-        lip_pressure_pa=res.lip_pressure_pa[keep], counter_pressure_pa=res.counter_pressure_pa[keep],
-        beta_kg_s=res.beta_kg_s[keep], amplitude_m=res.amplitude_m[keep], dt=dt, final_state=res.final_state,
+        time_s=res.time_s[keep] - n_settle * dt,
+        p=res.p[keep],
+        opening_m=res.opening_m[keep],
+        flow_velocity_m_s=res.flow_velocity_m_s[keep],
+        glottal_flow_m3_s=res.glottal_flow_m3_s[keep],
+        lip_pressure_pa=res.lip_pressure_pa[keep],
+        counter_pressure_pa=res.counter_pressure_pa[keep],
+        beta_kg_s=res.beta_kg_s[keep],
+        amplitude_m=res.amplitude_m[keep],
+        dt=dt,
+        final_state=res.final_state,
     )
-    return out, f_tilde[n_settle + 1:]
+    return out, f_tilde[n_settle + 1 :]
 
 
-TRAJECTORY_COLUMNS = ("glide", "vowel", "direction", "feedback", "time_s", "f_tilde_hz", "f0_hz", "p",
-                      "glottal_flow_cm3_s", "glottal_flow_peak_cm3_s", "opening_amplitude_mm", "opening_min_mm",
-                      "beta_kg_s", "counter_pressure_rms_pa", "lip_pressure_rms_pa")
+TRAJECTORY_COLUMNS = (
+    "glide",
+    "vowel",
+    "direction",
+    "feedback",
+    "time_s",
+    "f_tilde_hz",
+    "f0_hz",
+    "p",
+    "glottal_flow_cm3_s",
+    "glottal_flow_peak_cm3_s",
+    "opening_amplitude_mm",
+    "opening_min_mm",
+    "beta_kg_s",
+    "counter_pressure_rms_pa",
+    "lip_pressure_rms_pa",
+)
 
 
 def trajectory(sim_cfg: dict, spec: GlideSpec, res: SimulationResult, f_tilde: np.ndarray) -> pd.DataFrame:
@@ -233,28 +270,44 @@ def trajectory(sim_cfg: dict, spec: GlideSpec, res: SimulationResult, f_tilde: n
     (pressures) over the frame centred at ``time_s``.
     """
     tr = sim_cfg["tracking"]
-    times, f0 = track_f0(res.lip_pressure_pa, res.sample_rate_hz, tr["time_step_s"], tr["floor_hz"],
-                         tr["ceiling_hz"], tr["voicing_threshold"], tr["octave_jump_cost"])
+    times, f0 = track_f0(
+        res.lip_pressure_pa,
+        res.sample_rate_hz,
+        tr["time_step_s"],
+        tr["floor_hz"],
+        tr["ceiling_hz"],
+        tr["voicing_threshold"],
+        tr["octave_jump_cost"],
+    )
     dt = res.dt
     half = max(1, int(round(tr["time_step_s"] / dt / 2)))
     idx = np.clip(np.round(times / dt).astype(int) - 1, 0, len(res.time_s) - 1)
 
     def frames(x, fn):
-        return np.array([fn(x[max(0, i - half): i + half + 1]) for i in idx])
+        return np.array([fn(x[max(0, i - half) : i + half + 1]) for i in idx])
 
     rms = lambda x: float(np.sqrt(np.mean((x - x.mean()) ** 2)))  # noqa: E731
     amp = lambda x: 0.5 * float(x.max() - x.min())  # noqa: E731
-    return pd.DataFrame({
-        "glide": spec.name, "vowel": spec.vowel, "direction": spec.direction, "feedback": spec.feedback,
-        "time_s": times, "f_tilde_hz": f_tilde[idx], "f0_hz": f0, "p": res.p[idx],
-        "glottal_flow_cm3_s": frames(res.glottal_flow_m3_s, np.mean) * 1e6,
-        "glottal_flow_peak_cm3_s": frames(res.glottal_flow_m3_s, np.max) * 1e6,
-        "opening_amplitude_mm": frames(res.opening_m, amp) * 1e3,
-        "opening_min_mm": frames(res.opening_m, np.min) * 1e3,
-        "beta_kg_s": frames(res.beta_kg_s, np.mean),
-        "counter_pressure_rms_pa": frames(res.counter_pressure_pa, rms),
-        "lip_pressure_rms_pa": frames(res.lip_pressure_pa, rms),
-    }, columns=list(TRAJECTORY_COLUMNS))
+    return pd.DataFrame(
+        {
+            "glide": spec.name,
+            "vowel": spec.vowel,
+            "direction": spec.direction,
+            "feedback": spec.feedback,
+            "time_s": times,
+            "f_tilde_hz": f_tilde[idx],
+            "f0_hz": f0,
+            "p": res.p[idx],
+            "glottal_flow_cm3_s": frames(res.glottal_flow_m3_s, np.mean) * 1e6,
+            "glottal_flow_peak_cm3_s": frames(res.glottal_flow_m3_s, np.max) * 1e6,
+            "opening_amplitude_mm": frames(res.opening_m, amp) * 1e3,
+            "opening_min_mm": frames(res.opening_m, np.min) * 1e3,
+            "beta_kg_s": frames(res.beta_kg_s, np.mean),
+            "counter_pressure_rms_pa": frames(res.counter_pressure_pa, rms),
+            "lip_pressure_rms_pa": frames(res.lip_pressure_pa, rms),
+        },
+        columns=list(TRAJECTORY_COLUMNS),
+    )
 
 
 PREDICTED_DR_COLUMNS = ("vowel", "direction", "speed", "f1_hz", "t_A", "t_B", "t_a", "t_b", "dr")
@@ -281,9 +334,24 @@ def predicted_dr_table(trajectories: pd.DataFrame, f_low_hz: float, dr_cfg: dict
         traj = trajectories[trajectories["glide"] == cond.label]
         if traj.empty:
             continue
-        r = duration_ratio(traj["time_s"].to_numpy(float), traj["f0_hz"].to_numpy(float), f_low_hz=f_low_hz,
-                           gamma=dr_cfg["gamma"], **dr_cfg.get("treatment", {}))
-        rows.append({"vowel": cond.vowel, "direction": cond.direction, "speed": cond.speed,
-                     "f1_hz": float(traj["f1_hz"].iloc[0]), "t_A": r.t_A, "t_B": r.t_B, "t_a": r.t_a,
-                     "t_b": r.t_b, "dr": r.dr})
+        r = duration_ratio(
+            traj["time_s"].to_numpy(float),
+            traj["f0_hz"].to_numpy(float),
+            f_low_hz=f_low_hz,
+            gamma=dr_cfg["gamma"],
+            **dr_cfg.get("treatment", {}),
+        )
+        rows.append(
+            {
+                "vowel": cond.vowel,
+                "direction": cond.direction,
+                "speed": cond.speed,
+                "f1_hz": float(traj["f1_hz"].iloc[0]),
+                "t_A": r.t_A,
+                "t_B": r.t_B,
+                "t_a": r.t_a,
+                "t_b": r.t_b,
+                "dr": r.dr,
+            }
+        )
     return pd.DataFrame(rows, columns=list(PREDICTED_DR_COLUMNS))

@@ -27,14 +27,31 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-JUMP_COLUMNS = ("glide", "vowel", "direction", "feedback", "f_tilde_start_hz", "f_tilde_end_hz", "duration_s",
-                "f1_hz", "n_jumps", "jump_from_hz", "jump_to_hz", "phi_hz", "lock_f0_hz", "lock_duration_s",
-                "release_f_tilde_hz", "jump_f_tilde_hz")
+JUMP_COLUMNS = (
+    "glide",
+    "vowel",
+    "direction",
+    "feedback",
+    "f_tilde_start_hz",
+    "f_tilde_end_hz",
+    "duration_s",
+    "f1_hz",
+    "n_jumps",
+    "jump_from_hz",
+    "jump_to_hz",
+    "phi_hz",
+    "lock_f0_hz",
+    "lock_duration_s",
+    "release_f_tilde_hz",
+    "jump_f_tilde_hz",
+)
 #: Columns of a glide's robustness row (:func:`jump_robustness`).
 ROBUSTNESS_COLUMNS = ("glide", "source", "step_jump_diff_hz", "perturbation_jump_diff_hz", "irregular")
 
 
-def find_jumps(time_s: np.ndarray, f0_hz: np.ndarray, jump_min_hz: float, jump_window_s: float) -> list[tuple[int, int]]:
+def find_jumps(
+    time_s: np.ndarray, f0_hz: np.ndarray, jump_min_hz: float, jump_window_s: float
+) -> list[tuple[int, int]]:
     """Frame index pairs ``(start, end)`` of the jumps of f0 (NaN frames are skipped)."""
     t = np.asarray(time_s, float)
     f = np.asarray(f0_hz, float)
@@ -72,9 +89,14 @@ def analyse_glide(traj: pd.DataFrame, f1_hz: float, cfg: dict) -> dict:
     f = traj["f0_hz"].to_numpy(float)
     ft = traj["f_tilde_hz"].to_numpy(float)
     row = {
-        "glide": traj["glide"].iloc[0], "vowel": traj["vowel"].iloc[0], "direction": traj["direction"].iloc[0],
-        "feedback": bool(traj["feedback"].iloc[0]), "f_tilde_start_hz": ft[0], "f_tilde_end_hz": ft[-1],
-        "duration_s": t[-1] - t[0], "f1_hz": f1_hz,
+        "glide": traj["glide"].iloc[0],
+        "vowel": traj["vowel"].iloc[0],
+        "direction": traj["direction"].iloc[0],
+        "feedback": bool(traj["feedback"].iloc[0]),
+        "f_tilde_start_hz": ft[0],
+        "f_tilde_end_hz": ft[-1],
+        "duration_s": t[-1] - t[0],
+        "f1_hz": f1_hz,
     }
     ctx = cfg["jump_context_s"]
 
@@ -83,8 +105,11 @@ def analyse_glide(traj: pd.DataFrame, f1_hz: float, cfg: dict) -> dict:
         after = (t >= t[b]) & (t <= t[b] + ctx)
         return float(np.nanmedian(f[before])), float(np.nanmedian(f[after]))
 
-    jumps = [(a, b) for a, b in find_jumps(t, f, cfg["jump_min_hz"], cfg["jump_window_s"])
-             if abs(np.subtract(*context(a, b))) > cfg["jump_min_hz"]]
+    jumps = [
+        (a, b)
+        for a, b in find_jumps(t, f, cfg["jump_min_hz"], cfg["jump_window_s"])
+        if abs(np.subtract(*context(a, b))) > cfg["jump_min_hz"]
+    ]
     row["n_jumps"] = len(jumps)
     for key in JUMP_COLUMNS[9:]:
         row[key] = np.nan
@@ -141,5 +166,10 @@ def jump_robustness(row: dict, row_half_step: dict, row_perturbed: dict, limit_h
     (:func:`jump_difference`), and ``irregular`` when either moves it by more than ``limit_hz``."""
     step = jump_difference(row, row_half_step)
     perturbed = jump_difference(row, row_perturbed)
-    return {"glide": row["glide"], "source": source, "step_jump_diff_hz": step,
-            "perturbation_jump_diff_hz": perturbed, "irregular": bool(max(step, perturbed) > limit_hz)}
+    return {
+        "glide": row["glide"],
+        "source": source,
+        "step_jump_diff_hz": step,
+        "perturbation_jump_diff_hz": perturbed,
+        "irregular": bool(max(step, perturbed) > limit_hz),
+    }

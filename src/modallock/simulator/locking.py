@@ -21,9 +21,21 @@ import pandas as pd
 from .jumps import analyse_glide
 
 #: Columns of :func:`locking_figures`.
-LOCKING_COLUMNS = ("f1_hz", "plateau_from_hz", "plateau_to_hz", "plateau_hz", "plateau_f0_min_hz",
-                   "plateau_f0_max_hz", "jump_command_hz", "jump_from_hz", "jump_to_hz", "jump_hz", "landing_over_f1",
-                   "return_command_hz", "hysteresis_hz")
+LOCKING_COLUMNS = (
+    "f1_hz",
+    "plateau_from_hz",
+    "plateau_to_hz",
+    "plateau_hz",
+    "plateau_f0_min_hz",
+    "plateau_f0_max_hz",
+    "jump_command_hz",
+    "jump_from_hz",
+    "jump_to_hz",
+    "jump_hz",
+    "landing_over_f1",
+    "return_command_hz",
+    "hysteresis_hz",
+)
 
 
 def plateau(traj: pd.DataFrame, f1_hz: float, lo: float, hi: float, before_s: float = np.inf) -> tuple[float, ...]:
@@ -47,8 +59,9 @@ def plateau(traj: pd.DataFrame, f1_hz: float, lo: float, hi: float, before_s: fl
     return float(ft[sl].min()), float(ft[sl].max()), float(f[sl].min()), float(f[sl].max())
 
 
-def locking_figures(rise: pd.DataFrame, fall: pd.DataFrame, f1_hz: float, jumps_cfg: dict, lo: float = 0.9,
-                    hi: float = 1.05) -> dict:
+def locking_figures(
+    rise: pd.DataFrame, fall: pd.DataFrame, f1_hz: float, jumps_cfg: dict, lo: float = 0.9, hi: float = 1.05
+) -> dict:
     """The figures of the module docstring for one rising and one falling trajectory."""
     up = analyse_glide(rise, f1_hz, jumps_cfg)
     down = analyse_glide(fall, f1_hz, jumps_cfg)
@@ -57,11 +70,20 @@ def locking_figures(rise: pd.DataFrame, fall: pd.DataFrame, f1_hz: float, jumps_
         ft = rise["f_tilde_hz"].to_numpy(float)
         t_jump = float(np.interp(up["jump_f_tilde_hz"], ft, rise["time_s"].to_numpy(float)))
     p_from, p_to, f_min, f_max = plateau(rise, f1_hz, lo, hi, t_jump)
-    row = {"f1_hz": f1_hz, "plateau_from_hz": p_from, "plateau_to_hz": p_to, "plateau_hz": p_to - p_from,
-           "plateau_f0_min_hz": f_min, "plateau_f0_max_hz": f_max, "jump_command_hz": up["jump_f_tilde_hz"],
-           "jump_from_hz": up["jump_from_hz"], "jump_to_hz": up["jump_to_hz"],
-           "jump_hz": up["jump_to_hz"] - up["jump_from_hz"], "landing_over_f1": up["jump_to_hz"] / f1_hz,
-           "return_command_hz": down["jump_f_tilde_hz"]}
+    row = {
+        "f1_hz": f1_hz,
+        "plateau_from_hz": p_from,
+        "plateau_to_hz": p_to,
+        "plateau_hz": p_to - p_from,
+        "plateau_f0_min_hz": f_min,
+        "plateau_f0_max_hz": f_max,
+        "jump_command_hz": up["jump_f_tilde_hz"],
+        "jump_from_hz": up["jump_from_hz"],
+        "jump_to_hz": up["jump_to_hz"],
+        "jump_hz": up["jump_to_hz"] - up["jump_from_hz"],
+        "landing_over_f1": up["jump_to_hz"] / f1_hz,
+        "return_command_hz": down["jump_f_tilde_hz"],
+    }
     row["hysteresis_hz"] = row["jump_command_hz"] - row["return_command_hz"]
     return row
 
@@ -74,12 +96,10 @@ def through_f1(sim: dict, vowel: str, f1_hz: float, duration_s: float, reference
     speed relative to F1 when ``duration_s`` is the reference's.
     """
     from .glides import GlideSpec
-
     from .model import VowelModel
 
     ref = sim["glides"][reference]
     scale = f1_hz / VowelModel(sim, ref["vowel"]).f1_hz
     lo, hi = float(ref["f_start_hz"]) * scale, float(ref["f_end_hz"]) * scale
     name = f"{vowel}_{duration_s:g}s"
-    return (GlideSpec(f"{name}_rise", vowel, lo, hi, duration_s),
-            GlideSpec(f"{name}_fall", vowel, hi, lo, duration_s))
+    return (GlideSpec(f"{name}_rise", vowel, lo, hi, duration_s), GlideSpec(f"{name}_fall", vowel, hi, lo, duration_s))

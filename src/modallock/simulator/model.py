@@ -20,10 +20,20 @@ import numpy as np
 from ..config import OPEN_SECTIONS, deep_merge, variant_config  # noqa: F401 - part of this module's interface
 from .controls import DampingController
 from .folds import female_parameters  # noqa: F401 - part of this module's interface
-from .sources import OUT_COLUMNS, SOURCES as SOURCE_CLASSES
+from .sources import OUT_COLUMNS
+from .sources import SOURCES as SOURCE_CLASSES
 from .status import STATUS_OK, SimulationUnstable, failure_cause
-from .tract import (AreaFunction, TractFEM, assemble, crank_nicolson, modal_crank_nicolson, read_area_function,
-                    resonances, wall_decay_rate, with_wall_loss)
+from .tract import (
+    AreaFunction,
+    TractFEM,
+    assemble,
+    crank_nicolson,
+    modal_crank_nicolson,
+    read_area_function,
+    resonances,
+    wall_decay_rate,
+    with_wall_loss,
+)
 
 AREA_DIR = Path(str(resources.files("modallock"))) / "data" / "area_functions"
 
@@ -97,8 +107,14 @@ class VowelModel:
         Lip resistance θ; default ``simulator.tract.lip_resistance_theta``.
     """
 
-    def __init__(self, sim_cfg: dict, vowel: str, dt: float | None = None, theta: float | None = None,
-                 area: AreaFunction | None = None):
+    def __init__(
+        self,
+        sim_cfg: dict,
+        vowel: str,
+        dt: float | None = None,
+        theta: float | None = None,
+        area: AreaFunction | None = None,
+    ):
         self.cfg = sim_cfg
         self.source = sim_cfg.get("source", "paper")
         if self.source not in SOURCES:
@@ -121,15 +137,21 @@ class VowelModel:
         self.fem: TractFEM = assemble(self.area, int(sim_cfg["n_elements"]), self.c)
         # Inlet: Ψ_s(0) = −κ v_o with κ = h H1 / A(0) when the volume flow is matched
         # (the paper's Ψ_s(0) = −v_o, read with h H1 as the tract's inlet area), else κ = 1.
-        self.inlet_gain = (self.folds.width_m * self.folds.h1_m / self.fem.area_glottis_m2
-                           if sim_cfg["tract"]["inlet_volume_flow_matched"] else 1.0)
+        self.inlet_gain = (
+            self.folds.width_m * self.folds.h1_m / self.fem.area_glottis_m2
+            if sim_cfg["tract"]["inlet_volume_flow_matched"]
+            else 1.0
+        )
         self.cn = crank_nicolson(self.fem, self.theta, self.dt, self.inlet_gain)
         self.modal = modal_crank_nicolson(self.cn, self.fem.n_nodes)  # the same map, diagonalised
         #: Yielding-wall loss (simulator.tract.wall); resistance_over_mass_s = 0 is the paper's lossless wall.
-        self.wall = dict(sim_cfg["tract"].get("wall") or {"closed_tract_resonance_hz": 0.0, "resistance_over_mass_s": 0.0})
+        self.wall = dict(
+            sim_cfg["tract"].get("wall") or {"closed_tract_resonance_hz": 0.0, "resistance_over_mass_s": 0.0}
+        )
         if self.wall["resistance_over_mass_s"] > 0.0:
-            self.modal = with_wall_loss(self.modal, float(self.wall["closed_tract_resonance_hz"]),
-                                        float(self.wall["resistance_over_mass_s"]))
+            self.modal = with_wall_loss(
+                self.modal, float(self.wall["closed_tract_resonance_hz"]), float(self.wall["resistance_over_mass_s"])
+            )
         self.controller = DampingController.from_config(sim_cfg["damping_controller"])
         self.mass_inverse = np.linalg.inv(self.folds.mass)  # once here: no LAPACK call per run
         st = sim_cfg["stability"]
@@ -142,8 +164,12 @@ class VowelModel:
         """Resonances and bandwidths (Hz) of the tract with its lip resistance (F1 first);
         the bandwidths include the wall loss ``σ(f)/π`` of ``simulator.tract.wall``."""
         freq, bw = resonances(self.fem, self.theta, n)
-        wall = wall_decay_rate(freq, float(self.wall["closed_tract_resonance_hz"]),
-                               float(self.wall["resistance_over_mass_s"])) / np.pi
+        wall = (
+            wall_decay_rate(
+                freq, float(self.wall["closed_tract_resonance_hz"]), float(self.wall["resistance_over_mass_s"])
+            )
+            / np.pi
+        )
         return freq, bw + wall
 
     @property
@@ -156,8 +182,9 @@ class VowelModel:
         d = self.cfg["initial"]["displacement_mm"] * 1e-3
         return self.initial_scale * np.array([-d / 2, 0.0, d / 2, 0.0, 0.0, 0.0, 0.0, 0.0])
 
-    def start(self, feedback: bool = True, state: dict | None = None,
-              controller: DampingController | None = None) -> "ModelRun":
+    def start(
+        self, feedback: bool = True, state: dict | None = None, controller: DampingController | None = None
+    ) -> ModelRun:
         """A resumable run: at rest (the kick of ``simulator.initial``) or from ``state``.
 
         Parameters
@@ -171,8 +198,13 @@ class VowelModel:
         """
         return ModelRun(self, feedback, state, controller)
 
-    def simulate(self, p_steps: np.ndarray, feedback: bool = True, controller: DampingController | None = None,
-                 state: dict | None = None) -> SimulationResult:
+    def simulate(
+        self,
+        p_steps: np.ndarray,
+        feedback: bool = True,
+        controller: DampingController | None = None,
+        state: dict | None = None,
+    ) -> SimulationResult:
         """Run the model over ``len(p_steps) − 1`` steps of ``dt`` (P given at every time level).
 
         Parameters
@@ -195,9 +227,17 @@ class VowelModel:
         n = len(p_steps) - 1
         g = self.glottis
         return SimulationResult(
-            time_s=self.dt * np.arange(1, n + 1), p=p_steps[1:], opening_m=out[:, 0], flow_velocity_m_s=out[:, 1],
-            glottal_flow_m3_s=g.volume_flow(out), lip_pressure_pa=out[:, 2], counter_pressure_pa=out[:, 3],
-            beta_kg_s=out[:, 4], amplitude_m=g.amplitude(out), dt=self.dt, final_state=run.final_state(),
+            time_s=self.dt * np.arange(1, n + 1),
+            p=p_steps[1:],
+            opening_m=out[:, 0],
+            flow_velocity_m_s=out[:, 1],
+            glottal_flow_m3_s=g.volume_flow(out),
+            lip_pressure_pa=out[:, 2],
+            counter_pressure_pa=out[:, 3],
+            beta_kg_s=out[:, 4],
+            amplitude_m=g.amplitude(out),
+            dt=self.dt,
+            final_state=run.final_state(),
         )
 
 

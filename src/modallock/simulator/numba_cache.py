@@ -20,8 +20,11 @@ STAMP_NAME = "kernels.sources"
 
 def compiled_functions(module: ModuleType) -> list:
     """The numba dispatchers with a cache defined in ``module``."""
-    return [obj for obj in vars(module).values()
-            if hasattr(obj, "_cache") and getattr(obj, "__module__", None) == module.__name__]
+    return [
+        obj
+        for obj in vars(module).values()
+        if hasattr(obj, "_cache") and getattr(obj, "__module__", None) == module.__name__
+    ]
 
 
 def flush_stale_cache(modules: list[ModuleType]) -> None:

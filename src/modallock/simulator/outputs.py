@@ -17,22 +17,30 @@ def write_wav(path: str | Path, res: SimulationResult, peak: float) -> None:
 
     x = res.lip_pressure_pa - res.lip_pressure_pa.mean()
     m = np.max(np.abs(x))
-    sf.write(str(path), (peak * x / m if m > 0 else x).astype(np.float32), int(round(res.sample_rate_hz)),
-             subtype="PCM_16")
+    sf.write(
+        str(path), (peak * x / m if m > 0 else x).astype(np.float32), int(round(res.sample_rate_hz)), subtype="PCM_16"
+    )
 
 
 def write_signals(path: str | Path, res: SimulationResult, f_tilde: np.ndarray) -> None:
     """Every step's signals in SI units (``.npz``): time_s, p, f_tilde_hz, opening_m,
     glottal_flow_m3_s, lip_pressure_pa, counter_pressure_pa, beta_kg_s."""
     np.savez_compressed(
-        path, time_s=res.time_s, p=res.p, f_tilde_hz=f_tilde, opening_m=res.opening_m,
-        glottal_flow_m3_s=res.glottal_flow_m3_s, lip_pressure_pa=res.lip_pressure_pa,
-        counter_pressure_pa=res.counter_pressure_pa, beta_kg_s=res.beta_kg_s,
+        path,
+        time_s=res.time_s,
+        p=res.p,
+        f_tilde_hz=f_tilde,
+        opening_m=res.opening_m,
+        glottal_flow_m3_s=res.glottal_flow_m3_s,
+        lip_pressure_pa=res.lip_pressure_pa,
+        counter_pressure_pa=res.counter_pressure_pa,
+        beta_kg_s=res.beta_kg_s,
     )
 
 
-def plot_glide(path: str | Path, res: SimulationResult, traj: pd.DataFrame, f1_hz: float, title: str,
-               spec_cfg: dict) -> None:
+def plot_glide(
+    path: str | Path, res: SimulationResult, traj: pd.DataFrame, f1_hz: float, title: str, spec_cfg: dict
+) -> None:
     """Spectrogram of the lip pressure with f̃0 (line), F1 (dashed) and the tracked f0 (dots),
     and below it the glottal flow -- the paper's Fig. "sweeps1"a."""
     import matplotlib
@@ -43,8 +51,9 @@ def plot_glide(path: str | Path, res: SimulationResult, traj: pd.DataFrame, f1_h
 
     fs = res.sample_rate_hz
     nper = int(round(spec_cfg["window_s"] * fs))
-    f, t, sxx = signal.spectrogram(res.lip_pressure_pa - res.lip_pressure_pa.mean(), fs=fs, nperseg=nper,
-                                   noverlap=int(0.8 * nper), window="hann")
+    f, t, sxx = signal.spectrogram(
+        res.lip_pressure_pa - res.lip_pressure_pa.mean(), fs=fs, nperseg=nper, noverlap=int(0.8 * nper), window="hann"
+    )
     db = 10 * np.log10(sxx + 1e-30)
     top = db.max()
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True, gridspec_kw={"height_ratios": [3, 1]})

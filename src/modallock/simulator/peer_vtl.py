@@ -42,19 +42,48 @@ from modallock.analysis.pitch import pitch_track
 from modallock.simulator.jumps import JUMP_COLUMNS, analyse_glide
 
 #: Columns of a VTL trajectory CSV (one row per Praat frame of one direction).
-TRAJECTORY_COLUMNS = ("glide", "run", "vowel", "direction", "feedback", "time_s", "run_time_s", "f_tilde_hz",
-                      "f0_praat_hz", "subharmonic", "f0_hz", "f1_hz")
+TRAJECTORY_COLUMNS = (
+    "glide",
+    "run",
+    "vowel",
+    "direction",
+    "feedback",
+    "time_s",
+    "run_time_s",
+    "f_tilde_hz",
+    "f0_praat_hz",
+    "subharmonic",
+    "f0_hz",
+    "f1_hz",
+)
 #: Columns of ``vtl/summary.csv`` (one row per run); see :func:`run_summary`.
-SUMMARY_COLUMNS = ("run", "vowel", "duration_s", "f1_hz", "rise_switch_f_tilde_hz", "fall_switch_f_tilde_hz",
-                   "hysteresis_hz", "plateau_f0_min_hz", "plateau_f0_max_hz", "plateau_f0_over_f1",
-                   "plateau_f_tilde_low_hz", "plateau_f_tilde_high_hz", "phi_u_hz", "phi_d_hz", "rise_gap_low_hz",
-                   "rise_gap_high_hz", "subharmonic_s")
+SUMMARY_COLUMNS = (
+    "run",
+    "vowel",
+    "duration_s",
+    "f1_hz",
+    "rise_switch_f_tilde_hz",
+    "fall_switch_f_tilde_hz",
+    "hysteresis_hz",
+    "plateau_f0_min_hz",
+    "plateau_f0_max_hz",
+    "plateau_f0_over_f1",
+    "plateau_f_tilde_low_hz",
+    "plateau_f_tilde_high_hz",
+    "phi_u_hz",
+    "phi_d_hz",
+    "rise_gap_low_hz",
+    "rise_gap_high_hz",
+    "subharmonic_s",
+)
 #: Columns of ``vtl/jumps.csv``: those of ``jumps.csv`` and ``source`` (once, should
 #: ``jumps.csv`` itself gain it).
 VTL_JUMP_COLUMNS = (*JUMP_COLUMNS, *(() if "source" in JUMP_COLUMNS else ("source",)))
 
-PEER_MISSING = ("VocalTractLab is not installed: the peer runs need the optional extra "
-                "(python3 -m pip install -e '.[peer]', which installs vocaltractlab-cython)")
+PEER_MISSING = (
+    "VocalTractLab is not installed: the peer runs need the optional extra "
+    "(python3 -m pip install -e '.[peer]', which installs vocaltractlab-cython)"
+)
 
 
 def vtl_api():
@@ -81,10 +110,12 @@ def select_glottis_model(speaker_xml: str, model: str, source: str = "speaker fi
     pattern = re.compile(r'(<glottis_model\s+type=")([^"]+)("\s+selected=")([01])(")')
     found = [m.group(2) for m in pattern.finditer(speaker_xml)]
     if model not in found:
-        raise ValueError(f"{source}: no glottis model {model!r} (it has {found}); "
-                         f"set simulator.vtl.glottis_model to one of them")
-    return pattern.sub(lambda m: m.group(1) + m.group(2) + m.group(3) + ("1" if m.group(2) == model else "0")
-                       + m.group(5), speaker_xml)
+        raise ValueError(
+            f"{source}: no glottis model {model!r} (it has {found}); set simulator.vtl.glottis_model to one of them"
+        )
+    return pattern.sub(
+        lambda m: m.group(1) + m.group(2) + m.group(3) + ("1" if m.group(2) == model else "0") + m.group(5), speaker_xml
+    )
 
 
 def speaker_path(speaker: str) -> Path:
@@ -95,8 +126,10 @@ def speaker_path(speaker: str) -> Path:
     vtl, _ = vtl_api()
     shipped = Path(vtl.DEFAULT_SPEAKER_PATH).parent / f"{speaker}.speaker"
     if not shipped.is_file():
-        raise FileNotFoundError(f"simulator.vtl.speaker: {speaker!r} is neither a .speaker file nor a speaker "
-                                f"shipped with VocalTractLab ({shipped.parent}); give a path to a .speaker file")
+        raise FileNotFoundError(
+            f"simulator.vtl.speaker: {speaker!r} is neither a .speaker file nor a speaker "
+            f"shipped with VocalTractLab ({shipped.parent}); give a path to a .speaker file"
+        )
     return shipped
 
 
@@ -104,8 +137,9 @@ def speaker_shapes(speaker_xml: str, glottis_model: str) -> tuple[list[str], lis
     """Names of the tract shapes and of ``glottis_model``'s shapes in a speaker file's text."""
     tract_part, _, glottis_part = speaker_xml.partition("<glottis_models>")
     names = re.compile(r'<shape\s+name="([^"]+)"')
-    model = re.search(r'<glottis_model\s+type="' + re.escape(glottis_model) + r'".*?</glottis_model>', glottis_part,
-                      re.S)
+    model = re.search(
+        r'<glottis_model\s+type="' + re.escape(glottis_model) + r'".*?</glottis_model>', glottis_part, re.S
+    )
     return names.findall(tract_part), names.findall(model.group(0)) if model else []
 
 
@@ -113,14 +147,20 @@ def check_run(run: str, run_cfg: dict, vtl_cfg: dict, speaker_xml: str) -> None:
     """Raise ValueError naming the config key if a run's shapes or range do not fit the speaker."""
     tract_shapes, glottis_shapes = speaker_shapes(speaker_xml, vtl_cfg["glottis_model"])
     if str(run_cfg["tract_shape"]) not in tract_shapes:
-        raise ValueError(f"simulator.vtl.runs.{run}.tract_shape: the speaker {vtl_cfg['speaker']} has no tract "
-                         f"shape {run_cfg['tract_shape']!r}; it has {', '.join(tract_shapes)}")
+        raise ValueError(
+            f"simulator.vtl.runs.{run}.tract_shape: the speaker {vtl_cfg['speaker']} has no tract "
+            f"shape {run_cfg['tract_shape']!r}; it has {', '.join(tract_shapes)}"
+        )
     if vtl_cfg["glottis_shape"] not in glottis_shapes:
-        raise ValueError(f"simulator.vtl.glottis_shape: the {vtl_cfg['glottis_model']!r} of {vtl_cfg['speaker']} "
-                         f"has no shape {vtl_cfg['glottis_shape']!r}; it has {', '.join(glottis_shapes)}")
+        raise ValueError(
+            f"simulator.vtl.glottis_shape: the {vtl_cfg['glottis_model']!r} of {vtl_cfg['speaker']} "
+            f"has no shape {vtl_cfg['glottis_shape']!r}; it has {', '.join(glottis_shapes)}"
+        )
     if not run_cfg["f_high_hz"] > run_cfg["f_low_hz"]:
-        raise ValueError(f"simulator.vtl.runs.{run}: f_high_hz ({run_cfg['f_high_hz']}) must be above f_low_hz "
-                         f"({run_cfg['f_low_hz']}); a run rises from f_low_hz to f_high_hz and falls back")
+        raise ValueError(
+            f"simulator.vtl.runs.{run}: f_high_hz ({run_cfg['f_high_hz']}) must be above f_low_hz "
+            f"({run_cfg['f_low_hz']}); a run rises from f_low_hz to f_high_hz and falls back"
+        )
 
 
 @dataclass
@@ -130,7 +170,7 @@ class VtlVoice:
     speaker: str
     glottis_model: str
 
-    def __enter__(self) -> "VtlVoice":
+    def __enter__(self) -> VtlVoice:
         vtl, api = vtl_api()
         path = speaker_path(self.speaker)
         text = select_glottis_model(path.read_text(), self.glottis_model, str(path))
@@ -174,15 +214,19 @@ class VtlVoice:
     def f1_hz(self, tract: np.ndarray, n_samples: int, search_hz: tuple[float, float]) -> float:
         """F1 (Hz): the lowest peak of VTL's volume-velocity transfer function in ``search_hz``."""
         vtl, _ = vtl_api()
-        mag = vtl.tract_state_to_transfer_function(tract, n_spectrum_samples=int(n_samples),
-                                                   save_phase_spectrum=False)["magnitude_spectrum"]
+        mag = vtl.tract_state_to_transfer_function(tract, n_spectrum_samples=int(n_samples), save_phase_spectrum=False)[
+            "magnitude_spectrum"
+        ]
         return first_peak_hz(mag, self.sample_rate_hz, search_hz)
 
     def synthesize(self, tract: np.ndarray, glottis: np.ndarray) -> np.ndarray:
         """Audio (full scale 1, at :attr:`sample_rate_hz`) of the frames (one row of parameters each)."""
         vtl, _ = vtl_api()
-        return vtl.synth_block(np.ascontiguousarray(tract, float), np.ascontiguousarray(glottis, float),
-                               int(self.constants["n_samples_per_state"]))
+        return vtl.synth_block(
+            np.ascontiguousarray(tract, float),
+            np.ascontiguousarray(glottis, float),
+            int(self.constants["n_samples_per_state"]),
+        )
 
 
 def first_peak_hz(magnitude: np.ndarray, sample_rate_hz: float, search_hz: tuple[float, float]) -> float:
@@ -203,13 +247,14 @@ def first_peak_hz(magnitude: np.ndarray, sample_rate_hz: float, search_hz: tuple
     if not is_peak.any():
         raise ValueError(f"no resonance of the transfer function between {search_hz[0]:g} and {search_hz[1]:g} Hz")
     i = int(k[is_peak][0])
-    a, b, c = np.log(m[i - 1:i + 2])
+    a, b, c = np.log(m[i - 1 : i + 2])
     shift = 0.5 * (a - c) / (a - 2 * b + c) if a - 2 * b + c != 0 else 0.0
     return float((i + shift) * df)
 
 
-def glide_commands(f_low_hz: float, f_high_hz: float, duration_s: float, settle_s: float,
-                   frame_rate_hz: float) -> pd.DataFrame:
+def glide_commands(
+    f_low_hz: float, f_high_hz: float, duration_s: float, settle_s: float, frame_rate_hz: float
+) -> pd.DataFrame:
     """Commanded F0 of a run, one row per VTL control frame.
 
     ``settle_s`` at ``f_low_hz``, then linear up to ``f_high_hz`` over ``duration_s`` and
@@ -239,8 +284,16 @@ def glottis_frames(commands: pd.DataFrame, glottis_shape: np.ndarray, names: lis
     return frames
 
 
-def f0_trajectory(audio: np.ndarray, sample_rate_hz: float, commands: pd.DataFrame, run: str, vowel: str,
-                  f1_hz: float, pitch_cfg: dict, subharmonic_ratio: float) -> pd.DataFrame:
+def f0_trajectory(
+    audio: np.ndarray,
+    sample_rate_hz: float,
+    commands: pd.DataFrame,
+    run: str,
+    vowel: str,
+    f1_hz: float,
+    pitch_cfg: dict,
+    subharmonic_ratio: float,
+) -> pd.DataFrame:
     """Praat cc f0 of a run's audio, split into its rising and falling glides.
 
     Parameters
@@ -274,12 +327,24 @@ def f0_trajectory(audio: np.ndarray, sample_rate_hz: float, commands: pd.DataFra
     for direction in ("rise", "fall"):
         keep = phase == direction
         start = tc[np.flatnonzero(commands["phase"].to_numpy() == direction)[0]]
-        parts.append(pd.DataFrame({
-            "glide": f"{run}_{direction}", "run": run, "vowel": vowel, "direction": direction, "feedback": True,
-            "time_s": t[keep] - start, "run_time_s": t[keep], "f_tilde_hz": command[keep],
-            "f0_praat_hz": f0[keep], "subharmonic": sub[keep], "f0_hz": np.where(sub[keep], np.nan, f0[keep]),
-            "f1_hz": f1_hz,
-        }))
+        parts.append(
+            pd.DataFrame(
+                {
+                    "glide": f"{run}_{direction}",
+                    "run": run,
+                    "vowel": vowel,
+                    "direction": direction,
+                    "feedback": True,
+                    "time_s": t[keep] - start,
+                    "run_time_s": t[keep],
+                    "f_tilde_hz": command[keep],
+                    "f0_praat_hz": f0[keep],
+                    "subharmonic": sub[keep],
+                    "f0_hz": np.where(sub[keep], np.nan, f0[keep]),
+                    "f1_hz": f1_hz,
+                }
+            )
+        )
     return pd.concat(parts, ignore_index=True)[list(TRAJECTORY_COLUMNS)]
 
 
@@ -330,8 +395,12 @@ def run_summary(traj: pd.DataFrame, jumps: pd.DataFrame, lock_tolerance: float) 
     traj = traj.sort_values("run_time_s", kind="stable").reset_index(drop=True)
     row = {k: np.nan for k in SUMMARY_COLUMNS}
     rise = traj[traj["direction"] == "rise"]
-    row.update(run=run, vowel=traj["vowel"].iloc[0], f1_hz=f1,
-               duration_s=float(rise["time_s"].iloc[-1] - rise["time_s"].iloc[0]))
+    row.update(
+        run=run,
+        vowel=traj["vowel"].iloc[0],
+        f1_hz=f1,
+        duration_s=float(rise["time_s"].iloc[-1] - rise["time_s"].iloc[0]),
+    )
     step = float(np.median(np.diff(traj["run_time_s"])))
     row["subharmonic_s"] = float(traj["subharmonic"].sum() * step)
     j = jumps.set_index("glide")
@@ -349,11 +418,16 @@ def run_summary(traj: pd.DataFrame, jumps: pd.DataFrame, lock_tolerance: float) 
         while lo > 0 and abs(f[lo - 1] / f1 - 1.0) <= lock_tolerance:
             lo -= 1
         if abs(f[end] / f1 - 1.0) <= lock_tolerance:
-            on = f[lo:end + 1]
-            row.update(plateau_f0_min_hz=float(on.min()), plateau_f0_max_hz=float(on.max()),
-                       plateau_f0_over_f1=float(np.median(on) / f1), plateau_f_tilde_low_hz=float(ft[lo]),
-                       plateau_f_tilde_high_hz=float(ft[end]), phi_u_hz=float(ft[end] - ft[lo]))
-        seen = f[:up[0] + 1]
+            on = f[lo : end + 1]
+            row.update(
+                plateau_f0_min_hz=float(on.min()),
+                plateau_f0_max_hz=float(on.max()),
+                plateau_f0_over_f1=float(np.median(on) / f1),
+                plateau_f_tilde_low_hz=float(ft[lo]),
+                plateau_f_tilde_high_hz=float(ft[end]),
+                phi_u_hz=float(ft[end] - ft[lo]),
+            )
+        seen = f[: up[0] + 1]
         band = np.sort(seen[seen >= f1 * (1 - lock_tolerance)])
         if len(band) > 1:
             k = int(np.argmax(np.diff(band)))
@@ -362,7 +436,7 @@ def run_summary(traj: pd.DataFrame, jumps: pd.DataFrame, lock_tolerance: float) 
     if len(upper_fall) and upper_fall[-1] < len(f) - 1:
         row["fall_switch_f_tilde_hz"] = float(ft[upper_fall[-1]])
         near = np.abs(f / f1 - 1.0) <= lock_tolerance
-        arrive = np.flatnonzero(near[upper_fall[-1] + 1:])
+        arrive = np.flatnonzero(near[upper_fall[-1] + 1 :])
         if len(arrive):  # f0 slides through the gap in some frames, then stays near F1
             first = hi = upper_fall[-1] + 1 + int(arrive[0])
             while hi < len(f) - 1 and near[hi + 1]:
@@ -403,8 +477,9 @@ def run_vtl(run: str, run_cfg: dict, vtl_cfg: dict) -> VtlRun:
     """
     check_run(run, run_cfg, vtl_cfg, speaker_path(vtl_cfg["speaker"]).read_text())
     with VtlVoice(vtl_cfg["speaker"], vtl_cfg["glottis_model"]) as voice:
-        commands = glide_commands(run_cfg["f_low_hz"], run_cfg["f_high_hz"], run_cfg["duration_s"],
-                                  vtl_cfg["settle_s"], voice.frame_rate_hz)
+        commands = glide_commands(
+            run_cfg["f_low_hz"], run_cfg["f_high_hz"], run_cfg["duration_s"], vtl_cfg["settle_s"], voice.frame_rate_hz
+        )
         tract = voice.tract(str(run_cfg["tract_shape"]))
         f1 = voice.f1_hz(tract, vtl_cfg["transfer_function_samples"], tuple(vtl_cfg["f1_search_hz"]))
         glottis = glottis_frames(commands, voice.glottis(vtl_cfg["glottis_shape"]), voice.glottis_param_names())
@@ -412,13 +487,15 @@ def run_vtl(run: str, run_cfg: dict, vtl_cfg: dict) -> VtlRun:
         audio = voice.synthesize(np.tile(tract, (len(commands), 1)), glottis)
         cpu = time.process_time() - c0
         fs = voice.sample_rate_hz
-    traj = f0_trajectory(audio, fs, commands, run, str(run_cfg["tract_shape"]), f1, vtl_cfg["pitch"],
-                         vtl_cfg["subharmonic_ratio"])
+    traj = f0_trajectory(
+        audio, fs, commands, run, str(run_cfg["tract_shape"]), f1, vtl_cfg["pitch"], vtl_cfg["subharmonic_ratio"]
+    )
     return VtlRun(commands, audio, fs, f1, traj, cpu)
 
 
-def real_time_factor(vtl_cfg: dict, tract_shape: str, f_low_hz: float, f_high_hz: float, duration_s: float,
-                     repeats: int = 3) -> dict:
+def real_time_factor(
+    vtl_cfg: dict, tract_shape: str, f_low_hz: float, f_high_hz: float, duration_s: float, repeats: int = 3
+) -> dict:
     """VTL's real-time factor on one rising glide of the commanded F0 (synthesis only, one core).
 
     Returns
@@ -440,5 +517,10 @@ def real_time_factor(vtl_cfg: dict, tract_shape: str, f_low_hz: float, f_high_hz
             walls.append(time.perf_counter() - w0)
             cpus.append(time.process_time() - c0)
         sound_s = audio.size / voice.sample_rate_hz
-    return {"wall": sound_s / float(np.median(walls)), "cpu": sound_s / float(np.median(cpus)),
-            "walls_s": walls, "cpus_s": cpus, "sound_s": sound_s}
+    return {
+        "wall": sound_s / float(np.median(walls)),
+        "cpu": sound_s / float(np.median(cpus)),
+        "walls_s": walls,
+        "cpus_s": cpus,
+        "sound_s": sound_s,
+    }

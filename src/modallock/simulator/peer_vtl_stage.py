@@ -29,12 +29,23 @@ def run_vtl_glide(run: str, vtl_cfg: dict, trajectory_csv, wav, png) -> pd.DataF
     _mkdirs(trajectory_csv, wav, png)
     res.trajectory.to_csv(trajectory_csv, index=False)
     peak = np.max(np.abs(res.audio))
-    sf.write(str(wav), (vtl_cfg["wav_peak"] * res.audio / peak if peak > 0 else res.audio).astype(np.float32),
-             res.sample_rate_hz, subtype="PCM_16")
+    sf.write(
+        str(wav),
+        (vtl_cfg["wav_peak"] * res.audio / peak if peak > 0 else res.audio).astype(np.float32),
+        res.sample_rate_hz,
+        subtype="PCM_16",
+    )
     plot_run(png, res, vtl_cfg["runs"][run], run)
-    log.info("VTL run %s: F1 = %.1f Hz, %.2f s of sound, synthesis %.1f s CPU (real-time factor %.2f), "
-             "%d subharmonic frames", run, res.f1_hz, res.audio.size / res.sample_rate_hz, res.synthesis_cpu_s,
-             res.real_time_factor, int(res.trajectory["subharmonic"].sum()))
+    log.info(
+        "VTL run %s: F1 = %.1f Hz, %.2f s of sound, synthesis %.1f s CPU (real-time factor %.2f), "
+        "%d subharmonic frames",
+        run,
+        res.f1_hz,
+        res.audio.size / res.sample_rate_hz,
+        res.synthesis_cpu_s,
+        res.real_time_factor,
+        int(res.trajectory["subharmonic"].sum()),
+    )
     return res.trajectory
 
 
@@ -45,8 +56,9 @@ def run_vtl_jumps(trajectory_csvs, jumps_csv, summary_csv, vtl_cfg: dict) -> tup
         traj = pd.read_csv(path, dtype={"vowel": str})
         missing = set(peer_vtl.TRAJECTORY_COLUMNS) - set(traj.columns)
         if missing:
-            raise ValueError(f"{path}: not a VTL trajectory (missing columns {sorted(missing)}); "
-                             f"rerun the simulate_vtl_glide rule")
+            raise ValueError(
+                f"{path}: not a VTL trajectory (missing columns {sorted(missing)}); rerun the simulate_vtl_glide rule"
+            )
         run_rows = peer_vtl.jump_rows(traj, vtl_cfg["jumps"])
         rows += run_rows
         summaries.append(peer_vtl.run_summary(traj, peer_vtl.jumps_table(run_rows), vtl_cfg["lock_tolerance"]))
@@ -80,13 +92,21 @@ def plot_run(path, res: peer_vtl.VtlRun, run_cfg: dict, run: str) -> None:
     ax.axhline(res.f1_hz, color="tab:red", ls="--", lw=1.0, label=f"$F_1$ = {res.f1_hz:.0f} Hz")
     ax.plot(traj["run_time_s"], traj["f0_hz"], ".", color="tab:orange", ms=2, label="$f_0$ (Praat cc)")
     sub = traj["subharmonic"].to_numpy(bool)
-    ax.plot(traj["run_time_s"][sub], traj["f0_praat_hz"][sub], "x", color="tab:purple", ms=3,
-            label="subharmonic frames (Praat)")
+    ax.plot(
+        traj["run_time_s"][sub],
+        traj["f0_praat_hz"][sub],
+        "x",
+        color="tab:purple",
+        ms=3,
+        label="subharmonic frames (Praat)",
+    )
     ax.set_ylim(0, 1.6 * max(run_cfg["f_high_hz"], res.f1_hz))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("frequency (Hz)")
-    ax.set_title(f"VocalTractLab {run}: shape {run_cfg['tract_shape']}, {run_cfg['f_low_hz']:.0f} → "
-                 f"{run_cfg['f_high_hz']:.0f} → {run_cfg['f_low_hz']:.0f} Hz, {run_cfg['duration_s']:g} s each way")
+    ax.set_title(
+        f"VocalTractLab {run}: shape {run_cfg['tract_shape']}, {run_cfg['f_low_hz']:.0f} → "
+        f"{run_cfg['f_high_hz']:.0f} → {run_cfg['f_low_hz']:.0f} Hz, {run_cfg['duration_s']:g} s each way"
+    )
     ax.legend(loc="upper left", fontsize=7)
     for direction, colour in (("rise", "tab:green"), ("fall", "tab:purple")):
         g = traj[traj["direction"] == direction]

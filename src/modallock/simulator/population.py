@@ -37,17 +37,30 @@ def effect_table(population: pd.DataFrame, source: str, seed: int, n_boot: int) 
     """``predicted_effect.csv``: the mean vowel effect over draws and its bootstrap 95 % interval."""
     eff = vowel_effects(population).dropna().to_numpy(float)
     if eff.size == 0:
-        return pd.DataFrame([{"source": source, "vowel_effect": np.nan, "ci_low": np.nan, "ci_high": np.nan,
-                              "n_draws": 0}], columns=list(EFFECT_COLUMNS))
+        return pd.DataFrame(
+            [{"source": source, "vowel_effect": np.nan, "ci_low": np.nan, "ci_high": np.nan, "n_draws": 0}],
+            columns=list(EFFECT_COLUMNS),
+        )
     rng = np.random.default_rng(seed)
     boot = rng.choice(eff, size=(n_boot, eff.size), replace=True).mean(axis=1)
     lo, hi = np.percentile(boot, [2.5, 97.5])
-    return pd.DataFrame([{"source": source, "vowel_effect": float(eff.mean()), "ci_low": float(lo),
-                          "ci_high": float(hi), "n_draws": int(eff.size)}], columns=list(EFFECT_COLUMNS))
+    return pd.DataFrame(
+        [
+            {
+                "source": source,
+                "vowel_effect": float(eff.mean()),
+                "ci_low": float(lo),
+                "ci_high": float(hi),
+                "n_draws": int(eff.size),
+            }
+        ],
+        columns=list(EFFECT_COLUMNS),
+    )
 
 
-def simulate_population(sim: dict, stimuli_cfg: dict, dr_cfg: dict, calibration: pd.DataFrame,
-                        pop_cfg: dict) -> pd.DataFrame:
+def simulate_population(
+    sim: dict, stimuli_cfg: dict, dr_cfg: dict, calibration: pd.DataFrame, pop_cfg: dict
+) -> pd.DataFrame:
     """``predicted_population.csv`` rows for the variant ``sim`` (see the module docstring)."""
     from ..dr import duration_ratio
     from .glides import experiment_glides, run_glide, trajectory
@@ -62,12 +75,25 @@ def simulate_population(sim: dict, stimuli_cfg: dict, dr_cfg: dict, calibration:
             for spec in experiment_glides(stimuli_cfg, vowel).values():
                 res, f_tilde = run_glide(s, spec, calibration, model)
                 traj = trajectory(s, spec, res, f_tilde)
-                r = duration_ratio(traj["time_s"].to_numpy(float), traj["f0_hz"].to_numpy(float),
-                                   f_low_hz=float(stimuli_cfg["glide"]["f_low_hz"]), gamma=dr_cfg["gamma"],
-                                   **dr_cfg.get("treatment", {}))
+                r = duration_ratio(
+                    traj["time_s"].to_numpy(float),
+                    traj["f0_hz"].to_numpy(float),
+                    f_low_hz=float(stimuli_cfg["glide"]["f_low_hz"]),
+                    gamma=dr_cfg["gamma"],
+                    **dr_cfg.get("treatment", {}),
+                )
                 cond = spec.name.split("-")
-                rows.append({"draw": int(d.draw), "vowel": vowel, "direction": cond[1], "speed": cond[0],
-                             "f1_hz": model.f1_hz, "p_sub_pa": float(d.p_sub_pa), "dr": r.dr})
+                rows.append(
+                    {
+                        "draw": int(d.draw),
+                        "vowel": vowel,
+                        "direction": cond[1],
+                        "speed": cond[0],
+                        "f1_hz": model.f1_hz,
+                        "p_sub_pa": float(d.p_sub_pa),
+                        "dr": r.dr,
+                    }
+                )
     return pd.DataFrame(rows, columns=list(POPULATION_COLUMNS))
 
 

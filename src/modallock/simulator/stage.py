@@ -14,12 +14,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .glides import (GlideSpec, calibrate, experiment_glides, paper_glides, predicted_dr_table, run_glide,
-                     trajectory)
+from .diagnostics import PHYSICS_COLUMNS, glide_physics
+from .glides import GlideSpec, calibrate, experiment_glides, paper_glides, predicted_dr_table, run_glide, trajectory
 from .jumps import JUMP_COLUMNS, ROBUSTNESS_COLUMNS, analyse_glide, jump_robustness
 from .model import VowelModel, variant_config
 from .outputs import plot_glide, write_signals, write_wav
-from .diagnostics import PHYSICS_COLUMNS, glide_physics
 
 log = logging.getLogger(__name__)
 
@@ -62,15 +61,38 @@ def simulate_checked(sim: dict, spec: GlideSpec, calibration: pd.DataFrame, mode
     res_h, f_h = run_glide(sim, spec, calibration, half)
     traj_h = trajectory(sim, spec, res_h, f_h)
     row_h = analyse_glide(traj_h, half.f1_hz, sim["jumps"])
-    physics = glide_physics(res, model, spec, *(t["f0_hz"].to_numpy(float) for t in (traj, traj_p, traj_h)), row,
-                            row_h, pcfg, float(sim["tracking"]["time_step_s"]))
-    robust = jump_robustness(row, row_h, analyse_glide(traj_p, model.f1_hz, sim["jumps"]),
-                             float(pcfg["limits"]["step_jump_diff_hz"]), model.source)
+    physics = glide_physics(
+        res,
+        model,
+        spec,
+        *(t["f0_hz"].to_numpy(float) for t in (traj, traj_p, traj_h)),
+        row,
+        row_h,
+        pcfg,
+        float(sim["tracking"]["time_step_s"]),
+    )
+    robust = jump_robustness(
+        row,
+        row_h,
+        analyse_glide(traj_p, model.f1_hz, sim["jumps"]),
+        float(pcfg["limits"]["step_jump_diff_hz"]),
+        model.source,
+    )
     return res, f_tilde, traj, dict(row, source=model.source), physics, robust
 
 
-def run_glide_files(calibration_csv, wav, trajectory_csv, signals, png, physics_csv, robustness_csv, sim_cfg: dict,
-                    source: str, glide: str) -> dict:
+def run_glide_files(
+    calibration_csv,
+    wav,
+    trajectory_csv,
+    signals,
+    png,
+    physics_csv,
+    robustness_csv,
+    sim_cfg: dict,
+    source: str,
+    glide: str,
+) -> dict:
     """One of ``simulator.glides`` of the variant ``source``: WAV, signals, trajectory, figure, physics
     row and robustness row."""
     sim = variant_config(sim_cfg, source)
@@ -84,8 +106,14 @@ def run_glide_files(calibration_csv, wav, trajectory_csv, signals, png, physics_
     write_signals(signals, res, f_tilde)
     pd.DataFrame([physics], columns=list(PHYSICS_COLUMNS)).to_csv(physics_csv, index=False)
     plot_glide(png, res, traj, model.f1_hz, glide_title(spec, source, physics), sim["spectrogram"])
-    log.info("%s glide %s: F1 = %.1f Hz, %d frames, physics %s", source, glide, model.f1_hz, len(traj),
-             "pass" if physics["passes"] else f"FAIL ({physics['failed']})")
+    log.info(
+        "%s glide %s: F1 = %.1f Hz, %d frames, physics %s",
+        source,
+        glide,
+        model.f1_hz,
+        len(traj),
+        "pass" if physics["passes"] else f"FAIL ({physics['failed']})",
+    )
     return physics
 
 
@@ -93,8 +121,10 @@ def glide_title(spec: GlideSpec, source: str, physics: dict) -> str:
     """Figure title: the glide, its variant and its physics verdict."""
     fb = "with" if spec.feedback else "without"
     verdict = "physics limits met" if physics["passes"] else f"breaks: {physics['failed'].replace(';', ', ')}"
-    return (f"{spec.name} [{source}]: {spec.f_start_hz:.0f} → {spec.f_end_hz:.0f} Hz, {spec.duration_s:g} s, "
-            f"{fb} feedback\n{verdict}\n{physics['operating_point']}")
+    return (
+        f"{spec.name} [{source}]: {spec.f_start_hz:.0f} → {spec.f_end_hz:.0f} Hz, {spec.duration_s:g} s, "
+        f"{fb} feedback\n{verdict}\n{physics['operating_point']}"
+    )
 
 
 def run_jumps(trajectory_csvs, robustness_csvs, jumps_csv, sim_cfg: dict) -> pd.DataFrame:
@@ -107,8 +137,9 @@ def run_jumps(trajectory_csvs, robustness_csvs, jumps_csv, sim_cfg: dict) -> pd.
         f1 = VowelModel(variant_config(sim_cfg, source), traj["vowel"].iloc[0]).f1_hz
         rows.append(dict(analyse_glide(traj, f1, sim_cfg["jumps"]), source=source))
     robust = pd.concat([pd.read_csv(p) for p in robustness_csvs], ignore_index=True)[["glide", "source", "irregular"]]
-    table = pd.DataFrame(rows).drop(columns="irregular", errors="ignore").merge(robust, on=["glide", "source"],
-                                                                                how="left")
+    table = (
+        pd.DataFrame(rows).drop(columns="irregular", errors="ignore").merge(robust, on=["glide", "source"], how="left")
+    )
     table = table.reindex(columns=list(JUMPS_CSV_COLUMNS))
     _mkdirs(jumps_csv)
     table.to_csv(jumps_csv, index=False)
@@ -117,9 +148,23 @@ def run_jumps(trajectory_csvs, robustness_csvs, jumps_csv, sim_cfg: dict) -> pd.
 
 
 #: Columns of the side-by-side comparison of the variants (and of any peer's jumps.csv).
-COMPARISON_COLUMNS = ("source", "glide", "direction", "f1_hz", "n_jumps", "jump_from_hz", "jump_to_hz", "jump_hz",
-                      "lock_f0_hz", "lock_over_f1", "phi_hz", "lock_duration_s", "physics_passes", "physics_failed",
-                      "operating_point")
+COMPARISON_COLUMNS = (
+    "source",
+    "glide",
+    "direction",
+    "f1_hz",
+    "n_jumps",
+    "jump_from_hz",
+    "jump_to_hz",
+    "jump_hz",
+    "lock_f0_hz",
+    "lock_over_f1",
+    "phi_hz",
+    "lock_duration_s",
+    "physics_passes",
+    "physics_failed",
+    "operating_point",
+)
 
 
 def comparison_table(jumps_csvs, physics_csv=None) -> pd.DataFrame:
@@ -132,12 +177,16 @@ def comparison_table(jumps_csvs, physics_csv=None) -> pd.DataFrame:
     jumps = pd.concat([pd.read_csv(p) for p in jumps_csvs], ignore_index=True)
     if "source" not in jumps:
         raise ValueError(f"{', '.join(map(str, jumps_csvs))}: a jumps table needs a 'source' column")
-    out = jumps.assign(jump_hz=jumps["jump_to_hz"] - jumps["jump_from_hz"],
-                       lock_over_f1=jumps["lock_f0_hz"] / jumps["f1_hz"])
+    out = jumps.assign(
+        jump_hz=jumps["jump_to_hz"] - jumps["jump_from_hz"], lock_over_f1=jumps["lock_f0_hz"] / jumps["f1_hz"]
+    )
     if physics_csv is not None:
         ph = pd.read_csv(physics_csv)[["glide", "source", "passes", "failed", "operating_point"]]
-        out = out.merge(ph.rename(columns={"passes": "physics_passes", "failed": "physics_failed"}),
-                        on=["glide", "source"], how="left")
+        out = out.merge(
+            ph.rename(columns={"passes": "physics_passes", "failed": "physics_failed"}),
+            on=["glide", "source"],
+            how="left",
+        )
     else:
         out = out.assign(physics_passes=np.nan, physics_failed=np.nan, operating_point=np.nan)
     return out[list(COMPARISON_COLUMNS)]
@@ -154,6 +203,7 @@ def run_comparison(jumps_csvs, physics_csv, table_csv, table_md) -> pd.DataFrame
 
 def markdown_table(table: pd.DataFrame) -> str:
     """A plain Markdown table of ``table`` (numbers to 3 significant digits, NaN as –)."""
+
     def cell(x) -> str:
         if isinstance(x, (float, np.floating)):
             return "–" if not np.isfinite(x) else f"{x:.3g}"
@@ -173,8 +223,9 @@ def run_physics(row_csvs, physics_csv) -> pd.DataFrame:
     return table
 
 
-def run_predicted(calibration_csv, trajectory_csv, physics_csv, figures_dir, sim_cfg: dict, stimuli_cfg: dict,
-                  source: str, vowel: str) -> pd.DataFrame:
+def run_predicted(
+    calibration_csv, trajectory_csv, physics_csv, figures_dir, sim_cfg: dict, stimuli_cfg: dict, source: str, vowel: str
+) -> pd.DataFrame:
     """Predicted trajectories of the experiment's glides over ``vowel`` (variant ``source``),
     their physics rows and one figure per glide."""
     sim = variant_config(sim_cfg, source)
@@ -186,10 +237,21 @@ def run_predicted(calibration_csv, trajectory_csv, physics_csv, figures_dir, sim
         res, _, traj, _, physics, _ = simulate_checked(sim, spec, calibration, model)
         tables.append(traj.assign(f1_hz=model.f1_hz))
         rows.append(physics)
-        plot_glide(Path(figures_dir) / f"{label}.png", res, traj, model.f1_hz,
-                   "predicted " + glide_title(spec, source, physics), sim["spectrogram"])
-        log.info("%s %s: F1 = %.1f Hz, physics %s", source, label, model.f1_hz,
-                 "pass" if physics["passes"] else f"FAIL ({physics['failed']})")
+        plot_glide(
+            Path(figures_dir) / f"{label}.png",
+            res,
+            traj,
+            model.f1_hz,
+            "predicted " + glide_title(spec, source, physics),
+            sim["spectrogram"],
+        )
+        log.info(
+            "%s %s: F1 = %.1f Hz, physics %s",
+            source,
+            label,
+            model.f1_hz,
+            "pass" if physics["passes"] else f"FAIL ({physics['failed']})",
+        )
     _mkdirs(trajectory_csv, physics_csv)
     out = pd.concat(tables)
     out.to_csv(trajectory_csv, index=False)
@@ -210,9 +272,9 @@ def run_predicted_dr(trajectory_csvs, table_csv, f_low_hz: float, dr_cfg: dict) 
     return table
 
 
-
-def run_population(calibration_csv, population_csv, effect_csv, figure_png, sim_cfg: dict, stimuli_cfg: dict,
-                   dr_cfg: dict, source: str) -> pd.DataFrame:
+def run_population(
+    calibration_csv, population_csv, effect_csv, figure_png, sim_cfg: dict, stimuli_cfg: dict, dr_cfg: dict, source: str
+) -> pd.DataFrame:
     """``predicted_population.csv``, ``predicted_effect.csv`` and the effect figure (variant ``source``);
     the figure places the paper's fixed vowel effect (Table 2) on the predicted draws."""
     from ..report.paper import paper_values
@@ -229,6 +291,11 @@ def run_population(calibration_csv, population_csv, effect_csv, figure_png, sim_
     population.to_csv(population_csv, index=False)
     effect.to_csv(effect_csv, index=False)
     plot_effect(population, effect, paper_effect, figure_png)
-    log.info("%s: %d DR values (%d NaN); effect\n%s", source, len(population), int(population["dr"].isna().sum()),
-             effect.to_string(index=False))
+    log.info(
+        "%s: %d DR values (%d NaN); effect\n%s",
+        source,
+        len(population),
+        int(population["dr"].isna().sum()),
+        effect.to_string(index=False),
+    )
     return population

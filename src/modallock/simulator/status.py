@@ -16,6 +16,8 @@ class SimulationUnstable(RuntimeError):
 
 def failure_cause(status: int, opening_limit_m: float, pressure_limit_pa: float) -> str:
     """The words for a failed loop ``status`` (the limits in m and Pa)."""
-    return {STATUS_NONFINITE: "a non-finite state",
-            STATUS_OPENING: f"an opening beyond {opening_limit_m * 1e3:g} mm",
-            STATUS_PRESSURE: f"a counter pressure beyond {pressure_limit_pa:g} Pa"}[status]
+    return {
+        STATUS_NONFINITE: "a non-finite state",
+        STATUS_OPENING: f"an opening beyond {opening_limit_m * 1e3:g} mm",
+        STATUS_PRESSURE: f"a counter pressure beyond {pressure_limit_pa:g} Pa",
+    }[status]

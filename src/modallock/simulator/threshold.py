@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import VowelModel, deep_merge
 from .diagnostics import self_oscillation
+from .model import VowelModel, deep_merge
 
 #: Titze (1992): the habitual female F0 of his threshold formula (Hz).
 TITZE_F0N_FEMALE_HZ = 190.0
@@ -24,8 +24,16 @@ def titze_threshold_pa(f0_hz: float, f0_mean_hz: float = TITZE_F0N_FEMALE_HZ) ->
     return 1e3 * (0.14 + 0.06 * (np.asarray(f0_hz, float) / f0_mean_hz) ** 2)
 
 
-def threshold_pa(sim: dict, vowel: str, p: float, grid_pa: np.ndarray, min_amplitude_mm: float, run_s: float,
-                 settle_s: float, feedback: bool) -> tuple[float, float]:
+def threshold_pa(
+    sim: dict,
+    vowel: str,
+    p: float,
+    grid_pa: np.ndarray,
+    min_amplitude_mm: float,
+    run_s: float,
+    settle_s: float,
+    feedback: bool,
+) -> tuple[float, float]:
     """Lowest pressure (Pa) of ``grid_pa`` at which the folds oscillate at tension ``p``, and
     their f0 (Hz) there; ``(nan, nan)`` if none does."""
     for p_sub in np.asarray(grid_pa, float):

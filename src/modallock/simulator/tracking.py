@@ -12,8 +12,15 @@ from __future__ import annotations
 import numpy as np
 
 
-def track_f0(signal: np.ndarray, sample_rate_hz: float, time_step_s: float, floor_hz: float,
-             ceiling_hz: float, voicing_threshold: float, octave_jump_cost: float) -> tuple[np.ndarray, np.ndarray]:
+def track_f0(
+    signal: np.ndarray,
+    sample_rate_hz: float,
+    time_step_s: float,
+    floor_hz: float,
+    ceiling_hz: float,
+    voicing_threshold: float,
+    octave_jump_cost: float,
+) -> tuple[np.ndarray, np.ndarray]:
     """Praat autocorrelation f0 of ``signal``: frame times (s) and f0 (Hz, NaN unvoiced)."""
     import parselmouth
 
@@ -21,10 +28,18 @@ def track_f0(signal: np.ndarray, sample_rate_hz: float, time_step_s: float, floo
     x = x - x.mean()
     peak = np.max(np.abs(x))
     snd = parselmouth.Sound(x / peak if peak > 0 else x, sampling_frequency=sample_rate_hz)
-    pitch = snd.to_pitch_ac(time_step=time_step_s, pitch_floor=floor_hz, max_number_of_candidates=15,
-                            very_accurate=False, silence_threshold=0.03, voicing_threshold=voicing_threshold,
-                            octave_cost=0.01, octave_jump_cost=octave_jump_cost, voiced_unvoiced_cost=0.14,
-                            pitch_ceiling=ceiling_hz)
+    pitch = snd.to_pitch_ac(
+        time_step=time_step_s,
+        pitch_floor=floor_hz,
+        max_number_of_candidates=15,
+        very_accurate=False,
+        silence_threshold=0.03,
+        voicing_threshold=voicing_threshold,
+        octave_cost=0.01,
+        octave_jump_cost=octave_jump_cost,
+        voiced_unvoiced_cost=0.14,
+        pitch_ceiling=ceiling_hz,
+    )
     f0 = pitch.selected_array["frequency"].astype(float)
     f0[f0 <= 0] = np.nan
     return np.asarray(pitch.xs(), float), f0

@@ -85,7 +85,7 @@ class AreaFunction:
         centres = np.cumsum(self.lengths_m) - 0.5 * self.lengths_m
         return np.interp(s_m, centres, self.areas_m2)
 
-    def scaled(self, length_scale: float = 1.0, area_scale: float = 1.0) -> "AreaFunction":
+    def scaled(self, length_scale: float = 1.0, area_scale: float = 1.0) -> AreaFunction:
         """The same shape with all lengths times ``length_scale``, areas times ``area_scale``."""
         return AreaFunction(self.name, self.lengths_m * length_scale, self.areas_m2 * area_scale)
 
@@ -100,7 +100,9 @@ def read_area_function(path: str | Path, name: str | None = None) -> AreaFunctio
     """
     path = Path(path)
     if not path.is_file():
-        raise FileNotFoundError(f"area function {path} does not exist (see src/modallock/data/area_functions/SOURCES.md)")
+        raise FileNotFoundError(
+            f"area function {path} does not exist (see src/modallock/data/area_functions/SOURCES.md)"
+        )
     table = pd.read_csv(path)
     missing = [c for c in AREA_COLUMNS if c not in table.columns]
     if missing:
@@ -213,7 +215,7 @@ def resonances(fem: TractFEM, theta: float, n: int = 3) -> tuple[np.ndarray, np.
     cmat = np.zeros((nn, nn))
     cmat[-1, -1] = lip_damping(fem, theta)
     minv = np.linalg.inv(m)
-    a = np.block([[np.zeros((nn, nn)), np.eye(nn)], [-fem.c**2 * minv @ k, -minv @ cmat]])
+    a = np.block([[np.zeros((nn, nn)), np.eye(nn)], [-(fem.c**2) * minv @ k, -minv @ cmat]])
     lam = np.linalg.eigvals(a)
     lam = lam[lam.imag > 1e-6 * fem.c / fem.nodes_m[-1]]
     order = np.argsort(lam.imag)[:n]
@@ -276,21 +278,33 @@ def crank_nicolson(fem: TractFEM, theta: float, dt: float, inlet_gain: float = 1
         den = s_diag[i] - (s_off[i] * cprime[i + 1] if i < n - 1 else 0.0)
         inv[i] = 1.0 / den
         cprime[i] = s_off[i - 1] * inv[i]
-    den = s_diag[m] - (s_off[m - 1] * cprime[m - 1] if m > 0 else 0.0) - (s_off[m] * cprime[m + 1] if m < n - 1 else 0.0)
+    den = (
+        s_diag[m] - (s_off[m - 1] * cprime[m - 1] if m > 0 else 0.0) - (s_off[m] * cprime[m + 1] if m < n - 1 else 0.0)
+    )
     inv[m] = 1.0 / den
     low = np.zeros(n)
     low[1:m] = s_off[: m - 1] * inv[1:m]
-    low[m + 1: n - 1] = s_off[m + 1: n - 1] * inv[m + 1: n - 1]
+    low[m + 1 : n - 1] = s_off[m + 1 : n - 1] * inv[m + 1 : n - 1]
     return CrankNicolson(
-        b_diag=b_diag, b_off=b_off, k_diag=fem.k_diag.copy(), k_off=fem.k_off.copy(),
-        s_sub=s_off.copy(), s_cprime=cprime, s_inv=inv, s_low=low, s_diag=s_diag, dt=dt, c2=c2,
+        b_diag=b_diag,
+        b_off=b_off,
+        k_diag=fem.k_diag.copy(),
+        k_off=fem.k_off.copy(),
+        s_sub=s_off.copy(),
+        s_cprime=cprime,
+        s_inv=inv,
+        s_low=low,
+        s_diag=s_diag,
+        dt=dt,
+        c2=c2,
         source_gain=0.5 * dt * c2 * fem.area_glottis_m2 * inlet_gain,
     )
 
 
 @njit(cache=True, fastmath=True)
-def cn_step(psi, pi, v_old, v_new, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, source_gain,
-            work):
+def cn_step(
+    psi, pi, v_old, v_new, b_diag, b_off, k_diag, k_off, s_sub, s_cprime, s_inv, s_low, dt, c2, source_gain, work
+):
     """One Crank–Nicolson step of the tract in place; returns nothing.
 
     Parameters
@@ -306,13 +320,25 @@ def cn_step(psi, pi, v_old, v_new, b_diag, b_off, k_diag, k_off, s_sub, s_cprime
     m = n // 2
     g = dt * c2
     # rhs = B Π − dt c² K Ψ + dt/2 c² A(0) κ (v_old + v_new) e_0 (branch-free interior loop)
-    work[0] = (b_diag[0] * pi[0] - g * k_diag[0] * psi[0] + b_off[0] * pi[1] - g * k_off[0] * psi[1]
-               + source_gain * (v_old + v_new))
+    work[0] = (
+        b_diag[0] * pi[0]
+        - g * k_diag[0] * psi[0]
+        + b_off[0] * pi[1]
+        - g * k_off[0] * psi[1]
+        + source_gain * (v_old + v_new)
+    )
     for i in range(1, n - 1):
-        work[i] = (b_diag[i] * pi[i] + b_off[i - 1] * pi[i - 1] + b_off[i] * pi[i + 1]
-                   - g * (k_diag[i] * psi[i] + k_off[i - 1] * psi[i - 1] + k_off[i] * psi[i + 1]))
-    work[n - 1] = (b_diag[n - 1] * pi[n - 1] + b_off[n - 2] * pi[n - 2]
-                   - g * (k_diag[n - 1] * psi[n - 1] + k_off[n - 2] * psi[n - 2]))
+        work[i] = (
+            b_diag[i] * pi[i]
+            + b_off[i - 1] * pi[i - 1]
+            + b_off[i] * pi[i + 1]
+            - g * (k_diag[i] * psi[i] + k_off[i - 1] * psi[i - 1] + k_off[i] * psi[i + 1])
+        )
+    work[n - 1] = (
+        b_diag[n - 1] * pi[n - 1]
+        + b_off[n - 2] * pi[n - 2]
+        - g * (k_diag[n - 1] * psi[n - 1] + k_off[n - 2] * psi[n - 2])
+    )
     # twisted elimination: the top chain (rows 0..m-1) and the bottom chain (rows
     # n-1..m+1) run side by side, then the middle row
     yt = work[0] * s_inv[0]
@@ -499,12 +525,14 @@ def wall_decay_rate(freq_hz: np.ndarray, closed_tract_resonance_hz: float, resis
     bandwidth ``σ/π`` that falls as ``1/f²`` (large for F1 of close vowels, small above).
     """
     f = np.asarray(freq_hz, float)
-    return np.where(f > 0.0, 0.5 * (closed_tract_resonance_hz / np.maximum(f, 1e-30)) ** 2 * resistance_over_mass_s,
-                    0.0)
+    return np.where(
+        f > 0.0, 0.5 * (closed_tract_resonance_hz / np.maximum(f, 1e-30)) ** 2 * resistance_over_mass_s, 0.0
+    )
 
 
-def with_wall_loss(modal: "ModalCrankNicolson", closed_tract_resonance_hz: float,
-                   resistance_over_mass_s: float) -> "ModalCrankNicolson":
+def with_wall_loss(
+    modal: ModalCrankNicolson, closed_tract_resonance_hz: float, resistance_over_mass_s: float
+) -> ModalCrankNicolson:
     """The modal map with the yielding-wall loss of :func:`wall_decay_rate` on every mode.
 
     Each oscillating mode's eigenvalue ``λ`` of the Crank–Nicolson map is multiplied by
@@ -518,8 +546,9 @@ def with_wall_loss(modal: "ModalCrankNicolson", closed_tract_resonance_hz: float
     table = modal.table.copy()
     lam = table[0] + 1j * table[1]
     omega = 2.0 / modal.dt * np.tan(0.5 * np.abs(np.angle(lam)))
-    sigma = np.where(table[1] > 0.0, wall_decay_rate(omega / (2 * np.pi), closed_tract_resonance_hz,
-                                                     resistance_over_mass_s), 0.0)
+    sigma = np.where(
+        table[1] > 0.0, wall_decay_rate(omega / (2 * np.pi), closed_tract_resonance_hz, resistance_over_mass_s), 0.0
+    )
     lam = lam * np.exp(-sigma * modal.dt)
     table[0], table[1] = lam.real, lam.imag
     return ModalCrankNicolson(np.ascontiguousarray(table), modal.vectors, modal.inverse, modal.factor, modal.dt)

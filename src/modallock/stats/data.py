@@ -15,8 +15,21 @@ import pandas as pd
 from modallock.design import LEVELS, VOWELS
 
 GLIDE_COLUMNS = (
-    "subject", "trial", "vowel", "direction", "speed", "full", "excluded", "exclusion_reason",
-    "qualified", "included", "t_A", "t_B", "t_a", "t_b", "dr",
+    "subject",
+    "trial",
+    "vowel",
+    "direction",
+    "speed",
+    "full",
+    "excluded",
+    "exclusion_reason",
+    "qualified",
+    "included",
+    "t_A",
+    "t_B",
+    "t_a",
+    "t_b",
+    "dr",
 )
 BOOLEAN_COLUMNS = ("full", "excluded", "qualified", "included")
 _TRUE = {"true", "1", "yes"}
@@ -33,8 +46,7 @@ def _as_bool(series: pd.Series, column: str, source: str) -> pd.Series:
     if bad.any():
         row = int(np.flatnonzero(bad.to_numpy())[0])
         raise StatsInputError(
-            f"{source}, data row {row + 1}: column '{column}' must be True or False, "
-            f"got {series.iloc[row]!r}"
+            f"{source}, data row {row + 1}: column '{column}' must be True or False, got {series.iloc[row]!r}"
         )
     return text.isin(_TRUE)
 
@@ -75,8 +87,7 @@ def check_glides(glides: pd.DataFrame, source: str = "all.csv") -> pd.DataFrame:
         if bad.any():
             row = int(np.flatnonzero(bad.to_numpy())[0])
             raise StatsInputError(
-                f"{source}, data row {row + 1}: {factor} {out[factor].iloc[row]!r} is not one of "
-                f"{', '.join(levels)}"
+                f"{source}, data row {row + 1}: {factor} {out[factor].iloc[row]!r} is not one of {', '.join(levels)}"
             )
     out["dr"] = pd.to_numeric(out["dr"], errors="coerce")
     return out

@@ -46,9 +46,21 @@ def table1(rows: pd.DataFrame) -> pd.DataFrame:
     """
     out = []
     for cond in CONDITIONS:
-        cell = rows[(rows["vowel"] == cond.vowel) & (rows["direction"] == cond.direction) & (rows["speed"] == cond.speed)]
+        cell = rows[
+            (rows["vowel"] == cond.vowel) & (rows["direction"] == cond.direction) & (rows["speed"] == cond.speed)
+        ]
         mean, sd, n = _summary(cell["dr"])
-        out.append((condition_name(cond.speed, cond.direction, cond.vowel), cond.speed, cond.direction, cond.vowel, mean, sd, n))
+        out.append(
+            (
+                condition_name(cond.speed, cond.direction, cond.vowel),
+                cond.speed,
+                cond.direction,
+                cond.vowel,
+                mean,
+                sd,
+                n,
+            )
+        )
     for vowel in ("i", "a"):
         mean, sd, n = _summary(rows.loc[rows["vowel"] == vowel, "dr"])
         out.append((condition_name(None, None, vowel), "all", "all", vowel, mean, sd, n))

@@ -48,8 +48,24 @@ MODELS = {
 #: the check of :func:`fit_mixed` (False: the best fit found, not a verified maximum).
 LME_COLUMNS = ("term", "estimate", "std_error", "df", "t_value", "p_value", "converged")
 SELECTION_COLUMNS = (
-    "model", "formula", "method", "n_obs", "n_groups", "n_params", "logLik", "AIC", "BIC",
-    "lrt_vs", "lrt_df", "lrt_statistic", "lrt_p_value", "converged", "optimizer", "chosen", "reml_logLik", "note",
+    "model",
+    "formula",
+    "method",
+    "n_obs",
+    "n_groups",
+    "n_params",
+    "logLik",
+    "AIC",
+    "BIC",
+    "lrt_vs",
+    "lrt_df",
+    "lrt_statistic",
+    "lrt_p_value",
+    "converged",
+    "optimizer",
+    "chosen",
+    "reml_logLik",
+    "note",
 )
 
 
@@ -82,8 +98,9 @@ def _group_stats(y: np.ndarray, X: np.ndarray, groups: np.ndarray):
     return n_i, sx, sy, X.T @ X, X.T @ y, float(y @ y)
 
 
-def profile_loglik(theta: float, y: np.ndarray, X: np.ndarray, groups: np.ndarray, reml: bool,
-                   _cache=None) -> tuple[float, np.ndarray, float]:
+def profile_loglik(
+    theta: float, y: np.ndarray, X: np.ndarray, groups: np.ndarray, reml: bool, _cache=None
+) -> tuple[float, np.ndarray, float]:
     """Profiled (RE)ML log-likelihood of the random-intercept model at ``theta``.
 
     Parameters
@@ -132,8 +149,9 @@ def gls_covariance(theta: float, y: np.ndarray, X: np.ndarray, groups: np.ndarra
     return sigma2 * np.linalg.inv(xwx)
 
 
-def profile_maximum(y: np.ndarray, X: np.ndarray, groups: np.ndarray, reml: bool,
-                    log_theta_range: tuple[float, float] = (-12.0, 8.0)) -> tuple[float, float]:
+def profile_maximum(
+    y: np.ndarray, X: np.ndarray, groups: np.ndarray, reml: bool, log_theta_range: tuple[float, float] = (-12.0, 8.0)
+) -> tuple[float, float]:
     """``(theta_hat, loglik_max)`` by a grid over ``log theta`` refined by bounded Brent; theta = 0 included."""
     cache = _group_stats(y, X, groups)
     f = lambda lt: -profile_loglik(np.exp(lt), y, X, groups, reml, cache)[0]  # noqa: E731
@@ -207,10 +225,14 @@ def fit_mixed(data: pd.DataFrame, formula: str, reml: bool, optimizers: list[str
     y, X = model.endog, model.exog
     groups = np.asarray(data["subject"])
     if np.linalg.matrix_rank(X) < X.shape[1]:
-        single = [f"{f} (only {_level_name(f, data[f].iloc[0])})" for f in CODED_LEVEL
-                  if f in data and data[f].nunique() < 2]
-        why = ("a factor has one level among the included glides: " + ", ".join(single)) if single else \
-            "some factor combination has no included glide"
+        single = [
+            f"{f} (only {_level_name(f, data[f].iloc[0])})" for f in CODED_LEVEL if f in data and data[f].nunique() < 2
+        ]
+        why = (
+            ("a factor has one level among the included glides: " + ", ".join(single))
+            if single
+            else "some factor combination has no included glide"
+        )
         raise FitError(f"model {formula!r}: the fixed-effects design is rank deficient ({why})")
     theta_hat, ll_max = profile_maximum(y, X, groups, reml)
     best: MixedFit | None = None
@@ -234,14 +256,19 @@ def fit_mixed(data: pd.DataFrame, formula: str, reml: bool, optimizers: list[str
                 continue
         # statsmodels warns "MLE may be on the boundary" whenever a variance is < 0.01
         # in absolute terms -- always, for DR data; the profile check replaces it.
-        messages += [f"{label}: {w.message}" for w in caught
-                     if issubclass(w.category, ConvergenceWarning) and "boundary" not in str(w.message)]
+        messages += [
+            f"{label}: {w.message}"
+            for w in caught
+            if issubclass(w.category, ConvergenceWarning) and "boundary" not in str(w.message)
+        ]
         theta_sm = max(float(np.asarray(res.cov_re)[0, 0] / res.scale), 0.0)
         ll_sm = profile_loglik(theta_sm, y, X, groups, reml)[0]
         ok = bool(res.converged) and ll_sm >= ll_max - tolerance and bool(np.isfinite(res.fe_params).all())
         if not ok:
-            messages.append(f"{label}: rejected (converged={res.converged}, profile logLik {ll_sm:.6f} vs "
-                            f"maximum {ll_max:.6f}, theta {theta_sm:.4g} vs {theta_hat:.4g})")
+            messages.append(
+                f"{label}: rejected (converged={res.converged}, profile logLik {ll_sm:.6f} vs "
+                f"maximum {ll_max:.6f}, theta {theta_sm:.4g} vs {theta_hat:.4g})"
+            )
         fit = MixedFit(formula, reml, res, label, ok, ll_sm, ll_max, theta_sm, messages)
         if ok:
             return fit
@@ -296,11 +323,17 @@ def lme_table(rows: pd.DataFrame, optimizers: list[str], tolerance: float) -> tu
     se = pd.Series(np.sqrt(np.diag(cov)), index=est.index)
     t = est / se
     p = 2 * stats.t.sf(np.abs(t), df)
-    table = pd.DataFrame({
-        "term": [name.lower() for name in est.index],
-        "estimate": est.to_numpy(), "std_error": se.to_numpy(), "df": df.to_numpy().astype(int),
-        "t_value": t.to_numpy(), "p_value": np.asarray(p), "converged": bool(fit.converged),
-    })
+    table = pd.DataFrame(
+        {
+            "term": [name.lower() for name in est.index],
+            "estimate": est.to_numpy(),
+            "std_error": se.to_numpy(),
+            "df": df.to_numpy().astype(int),
+            "t_value": t.to_numpy(),
+            "p_value": np.asarray(p),
+            "converged": bool(fit.converged),
+        }
+    )
     return table, fit
 
 
@@ -308,12 +341,17 @@ def lme_fit_summary(fit: MixedFit) -> pd.DataFrame:
     """Key/value table of a fit: sizes, variance components, REML logLik, convergence."""
     res = fit.result
     items = [
-        ("formula", fit.formula), ("method", "REML" if fit.reml else "ML"),
-        ("n_obs", fit.n_obs), ("n_groups", fit.n_groups),
+        ("formula", fit.formula),
+        ("method", "REML" if fit.reml else "ML"),
+        ("n_obs", fit.n_obs),
+        ("n_groups", fit.n_groups),
         ("sd_subject", float(np.sqrt(max(np.asarray(res.cov_re)[0, 0], 0.0)))),
-        ("sd_residual", float(np.sqrt(res.scale))), ("logLik", fit.loglik),
-        ("profile_logLik_max", fit.profile_loglik_max), ("optimizer", fit.optimizer),
-        ("converged", fit.converged), ("messages", " | ".join(fit.messages)),
+        ("sd_residual", float(np.sqrt(res.scale))),
+        ("logLik", fit.loglik),
+        ("profile_logLik_max", fit.profile_loglik_max),
+        ("optimizer", fit.optimizer),
+        ("converged", fit.converged),
+        ("messages", " | ".join(fit.messages)),
     ]
     return pd.DataFrame(items, columns=["key", "value"])
 
@@ -355,16 +393,41 @@ def model_selection(rows: pd.DataFrame, optimizers: list[str], tolerance: float,
     base = fits["additive"]
     out = []
     for name, error in failed.items():
-        out.append(dict(model=name, formula=MODELS[name], method="ML", n_obs=base.n_obs, n_groups=base.n_groups,
-                        converged=False, chosen=False, lrt_vs="additive", note=f"not fitted: {error}"))
+        out.append(
+            dict(
+                model=name,
+                formula=MODELS[name],
+                method="ML",
+                n_obs=base.n_obs,
+                n_groups=base.n_groups,
+                converged=False,
+                chosen=False,
+                lrt_vs="additive",
+                note=f"not fitted: {error}",
+            )
+        )
     for name, fit in fits.items():
         k, ll, n = fit.n_params, fit.loglik, fit.n_obs
-        row = dict(model=name, formula=fit.formula, method="ML", n_obs=n, n_groups=fit.n_groups,
-                   n_params=k, logLik=ll, AIC=-2 * ll + 2 * k, BIC=-2 * ll + k * np.log(n),
-                   lrt_vs="", lrt_df=np.nan, lrt_statistic=np.nan, lrt_p_value=np.nan,
-                   converged=fit.converged and reml[name].converged, optimizer=fit.optimizer, chosen=False,
-                   reml_logLik=reml[name].loglik,
-                   note=" | ".join(fit.messages + [f"REML: {m}" for m in reml[name].messages]))
+        row = dict(
+            model=name,
+            formula=fit.formula,
+            method="ML",
+            n_obs=n,
+            n_groups=fit.n_groups,
+            n_params=k,
+            logLik=ll,
+            AIC=-2 * ll + 2 * k,
+            BIC=-2 * ll + k * np.log(n),
+            lrt_vs="",
+            lrt_df=np.nan,
+            lrt_statistic=np.nan,
+            lrt_p_value=np.nan,
+            converged=fit.converged and reml[name].converged,
+            optimizer=fit.optimizer,
+            chosen=False,
+            reml_logLik=reml[name].loglik,
+            note=" | ".join(fit.messages + [f"REML: {m}" for m in reml[name].messages]),
+        )
         if name != "additive":
             stat = max(2 * (ll - base.loglik), 0.0)
             ddf = k - base.n_params
@@ -376,10 +439,13 @@ def model_selection(rows: pd.DataFrame, optimizers: list[str], tolerance: float,
     rejecting = table[(table["lrt_p_value"] < alpha)]
     chosen = "additive" if rejecting.empty else rejecting.sort_values("AIC")["model"].iloc[0]
     table["chosen"] = table["model"] == chosen
-    rule = (f"chosen: {chosen} (rule: additive unless a larger model's LRT vs additive has p < {alpha:g}; "
-            "then the rejecting model with the lowest AIC)")
-    table.loc[table["chosen"], "note"] = (rule + (" | " + table.loc[table["chosen"], "note"]).where(
-        table.loc[table["chosen"], "note"] != "", "")).to_numpy()
+    rule = (
+        f"chosen: {chosen} (rule: additive unless a larger model's LRT vs additive has p < {alpha:g}; "
+        "then the rejecting model with the lowest AIC)"
+    )
+    table.loc[table["chosen"], "note"] = (
+        rule + (" | " + table.loc[table["chosen"], "note"]).where(table.loc[table["chosen"], "note"] != "", "")
+    ).to_numpy()
     if not table["converged"].all():
         bad = ", ".join(table.loc[~table["converged"], "model"])
         warnings.warn(f"model selection: fit(s) not converged: {bad}; see the note column", stacklevel=2)

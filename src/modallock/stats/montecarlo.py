@@ -102,8 +102,7 @@ def jump_pattern_dr(
     f_A, _, _, f_B = bands.f_hz
     if not (0 < f_start < f_A and f_end > f_B):
         raise ValueError(
-            f"glide_hz {glide_hz} must start below f_A = {f_A:.1f} Hz and end above f_B = {f_B:.1f} Hz "
-            "(a full glide)"
+            f"glide_hz {glide_hz} must start below f_A = {f_A:.1f} Hz and end above f_B = {f_B:.1f} Hz (a full glide)"
         )
     f_tilde = np.asarray(f_tilde_hz, dtype=float)
     # Plateau in u = log2(f / f_low), clipped at the glide's start (a token whose
@@ -258,8 +257,13 @@ def dr_jump_table(
     return pd.DataFrame(rows, columns=list(DR_JUMP_COLUMNS))
 
 
-def plot_dr_sweep(sweep: pd.DataFrame, path, nominal_dr: float = 1.0 / 3.0, paper: pd.DataFrame | None = None,
-                  bands: DRBands = DRBands()):
+def plot_dr_sweep(
+    sweep: pd.DataFrame,
+    path,
+    nominal_dr: float = 1.0 / 3.0,
+    paper: pd.DataFrame | None = None,
+    bands: DRBands = DRBands(),
+):
     """Figure of E[DR] and SD[DR] against mu, one line per jump size; saved to ``path`` (PNG).
 
     Parameters

@@ -75,14 +75,25 @@ def _bands(mc_cfg: dict, jumps: list[float] | None = None) -> DRBands:
         log.warning(
             "montecarlo.glide_hz starts at %.1f Hz, above f_A - jump = %.1f Hz: jumps that would start below "
             "the glide start locked, and E[DR], SD[DR] depend on the glide range (the paper's values need a "
-            "start below %.1f Hz)", mc_cfg["glide_hz"][0], f_A - largest, f_A - largest)
+            "start below %.1f Hz)",
+            mc_cfg["glide_hz"][0],
+            f_A - largest,
+            f_A - largest,
+        )
     return bands
 
 
 def run_montecarlo(out_csv, mc_cfg: dict) -> pd.DataFrame:
     """The paper's Monte Carlo (one row per mu) to ``dr_jump.csv``."""
-    table = dr_jump_table(mc_cfg["mu_hz"], mc_cfg["sigma_hz"], mc_cfg["jump_hz"], mc_cfg["n_tokens"],
-                          mc_cfg["seed"], _bands(mc_cfg), tuple(mc_cfg["glide_hz"]))
+    table = dr_jump_table(
+        mc_cfg["mu_hz"],
+        mc_cfg["sigma_hz"],
+        mc_cfg["jump_hz"],
+        mc_cfg["n_tokens"],
+        mc_cfg["seed"],
+        _bands(mc_cfg),
+        tuple(mc_cfg["glide_hz"]),
+    )
     _mkdirs(out_csv)
     table.to_csv(out_csv, index=False)
     log.info("Monte Carlo:\n%s", table.to_string(index=False))
@@ -100,8 +111,15 @@ def run_sweep(main_csv, sweep_csv, figure_png, mc_cfg: dict) -> pd.DataFrame:
     """E[DR], SD[DR] over a range of mu and jump sizes to ``sweep_csv`` and a PNG figure."""
     s = mc_cfg["sweep"]
     bands = _bands(mc_cfg, s["jump_hz"])
-    table = dr_jump_table(list(sweep_mu(mc_cfg)), mc_cfg["sigma_hz"], s["jump_hz"], s["n_tokens"], mc_cfg["seed"],
-                          bands, tuple(mc_cfg["glide_hz"]))
+    table = dr_jump_table(
+        list(sweep_mu(mc_cfg)),
+        mc_cfg["sigma_hz"],
+        s["jump_hz"],
+        s["n_tokens"],
+        mc_cfg["seed"],
+        bands,
+        tuple(mc_cfg["glide_hz"]),
+    )
     _mkdirs(sweep_csv, figure_png)
     table.to_csv(sweep_csv, index=False)
     u_A, u_a, u_b, u_B = bands.u

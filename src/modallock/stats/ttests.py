@@ -19,9 +19,26 @@ from scipy import stats
 from modallock.design import DIRECTIONS, SPEEDS
 
 TTEST_COLUMNS = (
-    "test", "hypothesis", "kind", "speed", "direction", "alternative",
-    "group1", "n1", "mean1", "group2", "n2", "mean2", "null_value",
-    "statistic", "df", "p_value", "effect_dr", "power", "n_for_target_power", "note",
+    "test",
+    "hypothesis",
+    "kind",
+    "speed",
+    "direction",
+    "alternative",
+    "group1",
+    "n1",
+    "mean1",
+    "group2",
+    "n2",
+    "mean2",
+    "null_value",
+    "statistic",
+    "df",
+    "p_value",
+    "effect_dr",
+    "power",
+    "n_for_target_power",
+    "note",
 )
 
 
@@ -60,8 +77,9 @@ def one_sample_power(n: int, sd: float, effect: float, alpha: float, alternative
     raise ValueError(f"alternative must be two-sided, less or greater, got {alternative!r}")
 
 
-def n_for_power(sd: float, effect: float, alpha: float, target: float, alternative: str = "two-sided",
-                n_max: int = 10_000_000) -> int:
+def n_for_power(
+    sd: float, effect: float, alpha: float, target: float, alternative: str = "two-sided", n_max: int = 10_000_000
+) -> int:
     """Smallest sample size whose :func:`one_sample_power` reaches ``target`` (bisection)."""
     if not sd > 0 or effect == 0:
         return -1
@@ -87,9 +105,21 @@ def _row(**kw) -> dict:
 
 
 def _welch(test: str, speed: str, direction: str, x_i: np.ndarray, x_a: np.ndarray) -> dict:
-    row = _row(test=test, hypothesis=1, kind="welch", speed=speed, direction=direction, alternative="less",
-               group1="i", n1=x_i.size, mean1=x_i.mean() if x_i.size else np.nan,
-               group2="a", n2=x_a.size, mean2=x_a.mean() if x_a.size else np.nan, null_value=0.0)
+    row = _row(
+        test=test,
+        hypothesis=1,
+        kind="welch",
+        speed=speed,
+        direction=direction,
+        alternative="less",
+        group1="i",
+        n1=x_i.size,
+        mean1=x_i.mean() if x_i.size else np.nan,
+        group2="a",
+        n2=x_a.size,
+        mean2=x_a.mean() if x_a.size else np.nan,
+        null_value=0.0,
+    )
     if x_i.size < 2 or x_a.size < 2:
         row["note"] = "fewer than 2 glides in a group: not tested"
         return row
@@ -98,11 +128,22 @@ def _welch(test: str, speed: str, direction: str, x_i: np.ndarray, x_a: np.ndarr
     return row
 
 
-def _one_sample(test: str, hypothesis: int, speed: str, direction: str, vowel: str, x: np.ndarray,
-                null: float, alternative: str) -> dict:
-    row = _row(test=test, hypothesis=hypothesis, kind="one-sample", speed=speed, direction=direction,
-               alternative=alternative, group1=vowel, n1=x.size, mean1=x.mean() if x.size else np.nan,
-               n2=0, null_value=null)
+def _one_sample(
+    test: str, hypothesis: int, speed: str, direction: str, vowel: str, x: np.ndarray, null: float, alternative: str
+) -> dict:
+    row = _row(
+        test=test,
+        hypothesis=hypothesis,
+        kind="one-sample",
+        speed=speed,
+        direction=direction,
+        alternative=alternative,
+        group1=vowel,
+        n1=x.size,
+        mean1=x.mean() if x.size else np.nan,
+        n2=0,
+        null_value=null,
+    )
     if x.size < 2:
         row["note"] = "fewer than 2 glides: not tested"
         return row
@@ -111,8 +152,9 @@ def _one_sample(test: str, hypothesis: int, speed: str, direction: str, vowel: s
     return row
 
 
-def hypothesis_tests(rows: pd.DataFrame, nominal_dr: float, power_effect_dr: float, power_alpha: float,
-                     power_target: float) -> pd.DataFrame:
+def hypothesis_tests(
+    rows: pd.DataFrame, nominal_dr: float, power_effect_dr: float, power_alpha: float, power_target: float
+) -> pd.DataFrame:
     """All t-tests of Hypotheses 1 and 2, one row each (columns :data:`TTEST_COLUMNS`).
 
     Parameters
@@ -142,25 +184,40 @@ def hypothesis_tests(rows: pd.DataFrame, nominal_dr: float, power_effect_dr: flo
     for speed in SPEEDS:
         for direction in DIRECTIONS:
             cell = (rows["speed"] == speed).to_numpy() & (rows["direction"] == direction).to_numpy()
-            out.append(_welch(f"H1 {speed} {direction}", speed, direction,
-                              dr[cell & (vowel == "i")], dr[cell & (vowel == "a")]))
+            out.append(
+                _welch(
+                    f"H1 {speed} {direction}", speed, direction, dr[cell & (vowel == "i")], dr[cell & (vowel == "a")]
+                )
+            )
     out.append(_welch("H1 pooled", "all", "all", dr[vowel == "i"], dr[vowel == "a"]))
     for speed in SPEEDS:
         for direction in DIRECTIONS:
             cell = (rows["speed"] == speed).to_numpy() & (rows["direction"] == direction).to_numpy()
-            out.append(_one_sample(f"H2 {speed} {direction} [i]", 2, speed, direction, "i",
-                                   dr[cell & (vowel == "i")], nominal_dr, "less"))
+            out.append(
+                _one_sample(
+                    f"H2 {speed} {direction} [i]",
+                    2,
+                    speed,
+                    direction,
+                    "i",
+                    dr[cell & (vowel == "i")],
+                    nominal_dr,
+                    "less",
+                )
+            )
     out.append(_one_sample("H2 pooled [i]", 2, "all", "all", "i", dr[vowel == "i"], nominal_dr, "less"))
     x_a = dr[vowel == "a"]
     row = _one_sample("H2 pooled [a]", 2, "all", "all", "a", x_a, nominal_dr, "two-sided")
     if x_a.size >= 2:
         sd = float(x_a.std(ddof=1))
-        row.update(effect_dr=power_effect_dr,
-                   power=one_sample_power(x_a.size, sd, power_effect_dr, power_alpha, "two-sided"),
-                   n_for_target_power=n_for_power(sd, power_effect_dr, power_alpha, power_target, "two-sided"),
-                   note=f"power of the two-sided test at alpha {power_alpha:g} against "
-                        f"|E[DR] - {nominal_dr:.4f}| = {power_effect_dr:g} with SD = sample SD {sd:.4f}; "
-                        f"n_for_target_power reaches power {power_target:g}")
+        row.update(
+            effect_dr=power_effect_dr,
+            power=one_sample_power(x_a.size, sd, power_effect_dr, power_alpha, "two-sided"),
+            n_for_target_power=n_for_power(sd, power_effect_dr, power_alpha, power_target, "two-sided"),
+            note=f"power of the two-sided test at alpha {power_alpha:g} against "
+            f"|E[DR] - {nominal_dr:.4f}| = {power_effect_dr:g} with SD = sample SD {sd:.4f}; "
+            f"n_for_target_power reaches power {power_target:g}",
+        )
     out.append(row)
     table = pd.DataFrame(out, columns=list(TTEST_COLUMNS))
     return table.astype({"n1": int, "n2": int, "n_for_target_power": "Int64"})

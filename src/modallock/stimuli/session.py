@@ -55,7 +55,9 @@ def schedule_samples(trial_list: pd.DataFrame, stimuli_cfg: dict, session_cfg: d
         glide_end = glide_start + glide_n
         rows.append((trial.trial, trial.vowel, trial.direction, trial.speed, cue_start, glide_start, glide_end))
         position = glide_end + pause_n
-    table = pd.DataFrame(rows, columns=["trial", "vowel", "direction", "speed", "cue_start", "glide_start", "glide_end"])
+    table = pd.DataFrame(
+        rows, columns=["trial", "vowel", "direction", "speed", "cue_start", "glide_start", "glide_end"]
+    )
     table.attrs["n_samples"] = position
     return table
 

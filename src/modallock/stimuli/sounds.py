@@ -54,12 +54,17 @@ class GlideSpec:
             raise ValueError(f"need 0 < f_low_hz < f_high_hz, got {self.f_low_hz}, {self.f_high_hz}")
 
     @classmethod
-    def from_config(cls, stimuli_cfg: dict, direction: str, speed: str) -> "GlideSpec":
+    def from_config(cls, stimuli_cfg: dict, direction: str, speed: str) -> GlideSpec:
         """The glide of ``direction`` x ``speed`` as configured in ``config['stimuli']``."""
         g = stimuli_cfg["glide"]
         check_label("speed", speed)
-        return cls(direction, float(g["duration_s"][speed]), float(g["f_low_hz"]), float(g["f_high_hz"]),
-                   float(g["constant_part_s"]))
+        return cls(
+            direction,
+            float(g["duration_s"][speed]),
+            float(g["f_low_hz"]),
+            float(g["f_high_hz"]),
+            float(g["constant_part_s"]),
+        )
 
     @property
     def total_s(self) -> float:
@@ -152,16 +157,24 @@ def reference_glide(spec: GlideSpec, sample_rate_hz: int, amplitude: float, ramp
     return raised_cosine_fade(wave, n_samples(ramp_s, sample_rate_hz))
 
 
-def beep(frequency_hz: float, beep_s: float, silence_s: float, sample_rate_hz: int, amplitude: float,
-         ramp_s: float) -> np.ndarray:
+def beep(
+    frequency_hz: float, beep_s: float, silence_s: float, sample_rate_hz: int, amplitude: float, ramp_s: float
+) -> np.ndarray:
     """One countdown beep: a triangle tone of ``beep_s`` then ``silence_s`` of silence."""
     t = np.arange(n_samples(beep_s, sample_rate_hz)) / sample_rate_hz
     tone = raised_cosine_fade(amplitude * triangle(2.0 * np.pi * frequency_hz * t), n_samples(ramp_s, sample_rate_hz))
     return np.concatenate([tone, np.zeros(n_samples(silence_s, sample_rate_hz))])
 
 
-def rosenberg_pulse_train(duration_s: float, f0_hz: float, sample_rate_hz: int, open_quotient: float,
-                          speed_quotient: float, vibrato_hz: float = 0.0, vibrato_cents: float = 0.0) -> np.ndarray:
+def rosenberg_pulse_train(
+    duration_s: float,
+    f0_hz: float,
+    sample_rate_hz: int,
+    open_quotient: float,
+    speed_quotient: float,
+    vibrato_hz: float = 0.0,
+    vibrato_cents: float = 0.0,
+) -> np.ndarray:
     """Glottal flow of a Rosenberg (1971) pulse train, with optional sinusoidal vibrato.
 
     Each period: opening over a fraction ``open_quotient·sq/(1+sq)`` (half-cosine rise),
@@ -193,8 +206,9 @@ def formant_filter(source: np.ndarray, formants_hz, bandwidths_hz, sample_rate_h
     return y
 
 
-def vowel_sample(vowel: str, cue_cfg: dict, sample_rate_hz: int, amplitude: float,
-                 project_dir: str | Path = ".") -> np.ndarray:
+def vowel_sample(
+    vowel: str, cue_cfg: dict, sample_rate_hz: int, amplitude: float, project_dir: str | Path = "."
+) -> np.ndarray:
     """The cue's vowel sample: the configured WAV, or a synthetic female vowel.
 
     A configured WAV (``cue.vowel_wav[vowel]``, relative to ``project_dir``) is mixed
@@ -215,7 +229,9 @@ def vowel_sample(vowel: str, cue_cfg: dict, sample_rate_hz: int, amplitude: floa
         try:
             data, rate = sf.read(path, always_2d=True)
         except Exception as exc:  # soundfile raises its own error types
-            raise ValueError(f"cue vowel WAV {path} (config stimuli.cue.vowel_wav.{vowel}) cannot be read: {exc}") from exc
+            raise ValueError(
+                f"cue vowel WAV {path} (config stimuli.cue.vowel_wav.{vowel}) cannot be read: {exc}"
+            ) from exc
         x = data.mean(axis=1)
         if rate != sample_rate_hz:
             g = gcd(int(rate), int(sample_rate_hz))
@@ -223,8 +239,15 @@ def vowel_sample(vowel: str, cue_cfg: dict, sample_rate_hz: int, amplitude: floa
         x = np.concatenate([x[:n], np.zeros(max(0, n - len(x)))])
     else:
         syn = cue_cfg["vowel_synthesis"]
-        flow = rosenberg_pulse_train(n / sample_rate_hz, float(syn["f0_hz"]), sample_rate_hz, float(syn["open_quotient"]),
-                                     float(syn["speed_quotient"]), float(syn["vibrato_hz"]), float(syn["vibrato_cents"]))
+        flow = rosenberg_pulse_train(
+            n / sample_rate_hz,
+            float(syn["f0_hz"]),
+            sample_rate_hz,
+            float(syn["open_quotient"]),
+            float(syn["speed_quotient"]),
+            float(syn["vibrato_hz"]),
+            float(syn["vibrato_cents"]),
+        )
         x = np.diff(formant_filter(flow, syn["formants_hz"][vowel], syn["bandwidths_hz"], sample_rate_hz), prepend=0.0)
     peak = np.max(np.abs(x))
     if peak == 0:
@@ -266,14 +289,27 @@ def write_stimulus_set(stimuli_cfg: dict, stimuli_dir: str | Path, project_dir: 
         for speed in SPEEDS:
             spec = GlideSpec.from_config(stimuli_cfg, direction, speed)
             wave = reference_glide(spec, fs, float(stimuli_cfg["amplitude"]), float(stimuli_cfg["glide"]["ramp_s"]))
-            rows.append(_write(stimuli_dir, glide_file(direction, speed), wave, fs, "glide", None, direction, speed,
-                               spec.onset_hz, spec.offset_hz))
+            rows.append(
+                _write(
+                    stimuli_dir,
+                    glide_file(direction, speed),
+                    wave,
+                    fs,
+                    "glide",
+                    None,
+                    direction,
+                    speed,
+                    spec.onset_hz,
+                    spec.offset_hz,
+                )
+            )
     for vowel in VOWELS:
         for direction in DIRECTIONS:
             wave = cue(vowel, direction, stimuli_cfg, project_dir)
             onset = GlideSpec.from_config(stimuli_cfg, direction, "fast").onset_hz
-            rows.append(_write(stimuli_dir, cue_file(vowel, direction), wave, fs, "cue", vowel, direction, None,
-                               onset, None))
+            rows.append(
+                _write(stimuli_dir, cue_file(vowel, direction), wave, fs, "cue", vowel, direction, None, onset, None)
+            )
     return pd.DataFrame(rows, columns=list(MANIFEST_COLUMNS))
 
 

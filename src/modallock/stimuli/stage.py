@@ -30,14 +30,19 @@ def run_trial_list(subject: str, n_blocks: int, seed: int, trials_cfg: dict, tri
     """One subject's pseudo-randomised trial list of ``n_blocks`` blocks to ``trial_list_csv``."""
     from .trials import constraints_from_config, longest_runs, make_trial_list
 
-    table = make_trial_list(n_blocks=n_blocks, seed=seed, max_search_nodes=trials_cfg["max_search_nodes"],
-                            **constraints_from_config(trials_cfg))
+    table = make_trial_list(
+        n_blocks=n_blocks,
+        seed=seed,
+        max_search_nodes=trials_cfg["max_search_nodes"],
+        **constraints_from_config(trials_cfg),
+    )
     table.to_csv(trial_list_csv, index=False)
     log.info("%s: %d trials, seed %d, longest runs %s", subject, len(table), seed, longest_runs(table))
 
 
-def run_session_playback(subject: str, manifest_csv, trial_list_csv, stimuli_cfg: dict, session_cfg: dict,
-                         wav_path, schedule_csv) -> None:
+def run_session_playback(
+    subject: str, manifest_csv, trial_list_csv, stimuli_cfg: dict, session_cfg: dict, wav_path, schedule_csv
+) -> None:
     """The whole session as played in the earphones (16-bit WAV) and its schedule (``trials.csv`` format)."""
     import pandas as pd
     import soundfile as sf
@@ -53,8 +58,9 @@ def run_session_playback(subject: str, manifest_csv, trial_list_csv, stimuli_cfg
     log.info("%s: %d trials, %.1f s of audio", subject, len(trial_list), len(audio) / fs)
 
 
-def run_stimuli_figures(manifest_csv, subjects, trial_list_csvs, stimuli_cfg: dict, trials_cfg: dict,
-                        glides_png, summary_csv, counts_csv) -> None:
+def run_stimuli_figures(
+    manifest_csv, subjects, trial_list_csvs, stimuli_cfg: dict, trials_cfg: dict, glides_png, summary_csv, counts_csv
+) -> None:
     """The reference-glide figure, and the trial-list summary and condition counts over ``subjects``."""
     from .figures import plot_reference_glides
     from .trials import summarise_trial_lists

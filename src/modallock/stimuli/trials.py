@@ -70,9 +70,7 @@ def _run_length(history: list[Condition], candidate: Condition, key) -> int:
 def _allowed(history: list[Condition], candidate: Condition, max_stimulus_run: int, max_factor_run: int) -> bool:
     if _run_length(history, candidate, lambda c: c) > max_stimulus_run:
         return False
-    return all(
-        _run_length(history, candidate, lambda c, f=f: getattr(c, f)) <= max_factor_run for f in FACTORS
-    )
+    return all(_run_length(history, candidate, lambda c, f=f: getattr(c, f)) <= max_factor_run for f in FACTORS)
 
 
 def make_trial_list(
@@ -247,7 +245,7 @@ def find_violations(
     if n % block_size:
         problems.append(f"{n} trials is not a whole number of blocks of {block_size}")
     expected_blocks = [b for b in range(1, n // block_size + 1) for _ in range(block_size)]
-    if list(table["block"]) != expected_blocks[: n] or len(expected_blocks) != n:
+    if list(table["block"]) != expected_blocks[:n] or len(expected_blocks) != n:
         problems.append(f"blocks must be consecutive runs of {block_size} trials numbered 1, 2, ...")
     for block, rows in table.groupby("block"):
         counts = rows.groupby(list(FACTORS)).size()

@@ -68,10 +68,23 @@ class SyntheticSession:
 
 
 #: Keys of ``config['synthetic']`` holding ``[min, max]`` pairs and ``[mean, sd, min, max]`` draws.
-_PAIRS = ("source.open_quotient", "source.speed_quotient", "voice.tail_s", "voice.end_error_cents",
-          "voice.overshoot_cents", "voice.vibrato_hz", "voice.vibrato_cents", "locking.jump_s", "short_octaves",
-          "failures.undulating_octaves", "failures.undulating_hz", "failures.narrow_octaves",
-          "vocal_tract.f1_range_hz.a", "vocal_tract.f1_range_hz.i", "voice.range_limit_hz")
+_PAIRS = (
+    "source.open_quotient",
+    "source.speed_quotient",
+    "voice.tail_s",
+    "voice.end_error_cents",
+    "voice.overshoot_cents",
+    "voice.vibrato_hz",
+    "voice.vibrato_cents",
+    "locking.jump_s",
+    "short_octaves",
+    "failures.undulating_octaves",
+    "failures.undulating_hz",
+    "failures.narrow_octaves",
+    "vocal_tract.f1_range_hz.a",
+    "vocal_tract.f1_range_hz.i",
+    "voice.range_limit_hz",
+)
 _QUADS = ("voice.onset_lag_s", "voice.tracking_lag_s", "locking.size_hz")
 
 
@@ -83,6 +96,7 @@ def check_config(cfg: dict) -> None:
     ValueError
         Naming the key of ``config['synthetic']`` and the fix.
     """
+
     def get(key):
         value = cfg
         for part in key.split("."):
@@ -99,16 +113,20 @@ def check_config(cfg: dict) -> None:
             raise ValueError(f"synthetic.{key} = {get(key)} must be [mean, sd, min, max] with min <= mean <= max")
     sd, lo, hi = cfg["voice"]["duration_scale"]
     if not lo <= 1.0 <= hi:
-        raise ValueError(f"synthetic.voice.duration_scale = {cfg['voice']['duration_scale']} must be [sd, min, max] "
-                         f"with min <= 1 <= max")
+        raise ValueError(
+            f"synthetic.voice.duration_scale = {cfg['voice']['duration_scale']} must be [sd, min, max] "
+            f"with min <= 1 <= max"
+        )
     if cfg["voice"]["tail_s"][1] >= cfg["truth_extent_s"]:
         raise ValueError("synthetic.voice.tail_s must end before synthetic.truth_extent_s; raise truth_extent_s")
     vt = cfg["vocal_tract"]
     for vowel in ("a", "i"):
         n = len(vt["formants_hz"][vowel])
         if len(vt["formant_sd_hz"][vowel]) != n or len(vt["bandwidths_hz"]) < n:
-            raise ValueError(f"synthetic.vocal_tract: formants_hz.{vowel} lists {n} formants; formant_sd_hz.{vowel} "
-                             f"must list as many and bandwidths_hz at least as many")
+            raise ValueError(
+                f"synthetic.vocal_tract: formants_hz.{vowel} lists {n} formants; formant_sd_hz.{vowel} "
+                f"must list as many and bandwidths_hz at least as many"
+            )
     _step_samples(cfg)
 
 
@@ -147,8 +165,13 @@ def subject_pitch(trial_list: pd.DataFrame, profile: str, seed: int, config: dic
         spec = GlideSpec.from_config(config["stimuli"], row.direction, row.speed)
         kind = draw_kind(rng, profile, cfg)
         pitch = trial_pitch(rng, subject, row.vowel, spec, kind, cfg)
-        pitch.info = {"trial": int(row.trial), "vowel": row.vowel, "direction": row.direction,
-                      "speed": row.speed, **pitch.info}
+        pitch.info = {
+            "trial": int(row.trial),
+            "vowel": row.vowel,
+            "direction": row.direction,
+            "speed": row.speed,
+            **pitch.info,
+        }
         pitches.append(pitch)
     return subject, pitches
 
@@ -156,8 +179,7 @@ def subject_pitch(trial_list: pd.DataFrame, profile: str, seed: int, config: dic
 def truth_table(pitches) -> pd.DataFrame:
     """``truth.csv`` of a list of :class:`~modallock.synthetic.voice.TrialPitch`."""
     return pd.concat(
-        [pd.DataFrame({"trial": p.info["trial"], "time_s": np.round(p.time_s, 9), "f0_hz": p.f0_hz})
-         for p in pitches],
+        [pd.DataFrame({"trial": p.info["trial"], "time_s": np.round(p.time_s, 9), "f0_hz": p.f0_hz}) for p in pitches],
         ignore_index=True,
     )
 
@@ -188,8 +210,9 @@ def synthesize_subject(trial_list: pd.DataFrame, profile: str, seed: int, config
     step = float(cfg["truth_step_s"])
     trials = schedule(trial_list, config["stimuli"], config["session"])
     stim_fs = int(config["stimuli"]["sample_rate_hz"])
-    n_total = int(round(schedule_samples(trial_list, config["stimuli"], config["session"]).attrs["n_samples"]
-                        * fs / stim_fs))
+    n_total = int(
+        round(schedule_samples(trial_list, config["stimuli"], config["session"]).attrs["n_samples"] * fs / stim_fs)
+    )
     cutoff = min(float(cfg["source"]["harmonic_cutoff_hz"]), MAX_CUTOFF_FRACTION * fs)
     coeffs = source_coefficients(int(cutoff // _LOWEST_F0_HZ) + 1, subject.open_quotient, subject.speed_quotient)
     breath_gain = 10.0 ** (float(cfg["aspiration_db"]) / 20.0)
@@ -202,8 +225,15 @@ def synthesize_subject(trial_list: pd.DataFrame, profile: str, seed: int, config
         n_first = int(np.ceil(x0 - 1e-6))
         offset = min(max(n_first - x0, 0.0), 1.0 - 1e-9)
         voice = synthesize_voice(
-            pitch.f0_hz[ja : jb + 1], pitch.amplitude[ja : jb + 1], L, offset, fs, coeffs,
-            subject.formants_hz[row.vowel], subject.bandwidths_hz[row.vowel], cutoff,
+            pitch.f0_hz[ja : jb + 1],
+            pitch.amplitude[ja : jb + 1],
+            L,
+            offset,
+            fs,
+            coeffs,
+            subject.formants_hz[row.vowel],
+            subject.bandwidths_hz[row.vowel],
+            cutoff,
             phase0=float(rng.uniform(0, 2 * np.pi)),
         )
         if n_first < 0 or n_first + len(voice) > n_total:
@@ -216,14 +246,23 @@ def synthesize_subject(trial_list: pd.DataFrame, profile: str, seed: int, config
         breath = lfilter([1.0, -BREATH_PREEMPHASIS], [1.0], rng.standard_normal(len(voice)))
         level = np.sqrt(np.mean(voice**2) / max(np.mean(envelope**2), 1e-24))
         audio[n_first : n_first + len(voice)] += voice + breath_gain * level * envelope * breath / np.std(breath)
-    pcm = finish_session_audio(audio, cfg["peak_amplitude"], cfg["noise_floor_dbfs"],
-                               np.random.default_rng([SEED_SALT, int(seed), 2]))
-    return SyntheticSession(audio=pcm, sample_rate_hz=fs, trials=trials, truth=truth_table(pitches),
-                            truth_trials=pd.DataFrame([p.info for p in pitches]), subject=subject, seed=int(seed))
+    pcm = finish_session_audio(
+        audio, cfg["peak_amplitude"], cfg["noise_floor_dbfs"], np.random.default_rng([SEED_SALT, int(seed), 2])
+    )
+    return SyntheticSession(
+        audio=pcm,
+        sample_rate_hz=fs,
+        trials=trials,
+        truth=truth_table(pitches),
+        truth_trials=pd.DataFrame([p.info for p in pitches]),
+        subject=subject,
+        seed=int(seed),
+    )
 
 
-def finish_session_audio(audio: np.ndarray, peak_amplitude: float, noise_floor_dbfs: float,
-                         floor_rng: np.random.Generator) -> np.ndarray:
+def finish_session_audio(
+    audio: np.ndarray, peak_amplitude: float, noise_floor_dbfs: float, floor_rng: np.random.Generator
+) -> np.ndarray:
     """A session's voices as 16-bit PCM: scaled to ``peak_amplitude`` (full scale = 1), plus a
     white noise floor at ``noise_floor_dbfs`` (dB re full scale) from ``floor_rng``.
 
@@ -241,8 +280,9 @@ def write_session(folder: str | Path, session: SyntheticSession) -> dict[str, Pa
     """Write a :class:`SyntheticSession` into ``folder`` (created); return the paths by name."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    paths = {name: folder / name for name in
-             ("session.wav", "trials.csv", "truth.csv", "truth_trials.csv", "subject.json")}
+    paths = {
+        name: folder / name for name in ("session.wav", "trials.csv", "truth.csv", "truth_trials.csv", "subject.json")
+    }
     sf.write(paths["session.wav"], session.audio, session.sample_rate_hz, subtype="PCM_16", format="WAV")
     session.trials.to_csv(paths["trials.csv"], index=False)
     session.truth.to_csv(paths["truth.csv"], index=False, float_format="%.6f", na_rep="")
@@ -252,8 +292,9 @@ def write_session(folder: str | Path, session: SyntheticSession) -> dict[str, Pa
     return paths
 
 
-def write_subject(folder: str | Path, trial_list: pd.DataFrame | str | Path, profile: str, seed: int,
-                  config: dict) -> dict[str, Path]:
+def write_subject(
+    folder: str | Path, trial_list: pd.DataFrame | str | Path, profile: str, seed: int, config: dict
+) -> dict[str, Path]:
     """Synthesise a virtual subject and write it into ``folder`` (recordings contract + truth).
 
     Parameters

@@ -65,8 +65,9 @@ def formant_response(f_hz: np.ndarray, formants_hz, bandwidths_hz) -> np.ndarray
     return h
 
 
-def harmonic_amplitudes(f0_hz: np.ndarray, amplitude: np.ndarray, coeffs: np.ndarray, formants_hz,
-                        bandwidths_hz, cutoff_hz: float) -> np.ndarray:
+def harmonic_amplitudes(
+    f0_hz: np.ndarray, amplitude: np.ndarray, coeffs: np.ndarray, formants_hz, bandwidths_hz, cutoff_hz: float
+) -> np.ndarray:
     """Complex amplitude of every harmonic at every control point, shape ``(n, K)``.
 
     Harmonics fade out (raised cosine) between ``(1 - HARMONIC_FADE) x cutoff_hz`` and
@@ -79,9 +80,19 @@ def harmonic_amplitudes(f0_hz: np.ndarray, amplitude: np.ndarray, coeffs: np.nda
     return amplitude[:, None] * coeffs[None, :] * formant_response(f, formants_hz, bandwidths_hz) * taper
 
 
-def synthesize_voice(f0_hz: np.ndarray, amplitude: np.ndarray, step_samples: int, offset_samples: float,
-                     sample_rate_hz: int, coeffs: np.ndarray, formants_hz, bandwidths_hz, cutoff_hz: float,
-                     phase0: float = 0.0, chunk: int = 200) -> np.ndarray:
+def synthesize_voice(
+    f0_hz: np.ndarray,
+    amplitude: np.ndarray,
+    step_samples: int,
+    offset_samples: float,
+    sample_rate_hz: int,
+    coeffs: np.ndarray,
+    formants_hz,
+    bandwidths_hz,
+    cutoff_hz: float,
+    phase0: float = 0.0,
+    chunk: int = 200,
+) -> np.ndarray:
     """Synthesise the voice between the first and last control points of a trial.
 
     Parameters

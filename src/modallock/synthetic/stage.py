@@ -45,6 +45,13 @@ def run_synthesize_subject(subject: str, trial_list_csv, profile: str, seed: int
     if missing:
         raise RuntimeError(f"write_subject did not write {sorted(missing)}; rule outputs and package disagree")
     info = pd.read_csv(paths["truth_trials.csv"])
-    log.info("%s (profile %s, seed %d): %d trials, kinds %s, %d modal-locking episodes", subject, profile, seed,
-             len(info), info["kind"].value_counts().to_dict(), int(info["locked"].sum()))
+    log.info(
+        "%s (profile %s, seed %d): %d trials, kinds %s, %d modal-locking episodes",
+        subject,
+        profile,
+        seed,
+        len(info),
+        info["kind"].value_counts().to_dict(),
+        int(info["locked"].sum()),
+    )
     return paths

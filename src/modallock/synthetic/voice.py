@@ -201,8 +201,9 @@ def smoothstep(x: np.ndarray) -> np.ndarray:
     return x * x * (3.0 - 2.0 * x)
 
 
-def modal_locking(t: np.ndarray, y: np.ndarray, rising: bool, y_lock: float, y_release: float,
-                  jump_s: float) -> tuple[np.ndarray, float, float]:
+def modal_locking(
+    t: np.ndarray, y: np.ndarray, rising: bool, y_lock: float, y_release: float, jump_s: float
+) -> tuple[np.ndarray, float, float]:
     """Apply a modal-locking episode to a latent pitch ``y`` (octaves).
 
     While the latent pitch is between ``y_release`` (= ``F~ - size``) and ``y_lock``
@@ -256,8 +257,9 @@ def modal_locking(t: np.ndarray, y: np.ndarray, rising: bool, y_lock: float, y_r
     return out, float(t[a]), float(t[b])
 
 
-def trial_pitch(rng: np.random.Generator, subject: VirtualSubject, vowel: str, spec: GlideSpec,
-                kind: str, cfg: dict) -> TrialPitch:
+def trial_pitch(
+    rng: np.random.Generator, subject: VirtualSubject, vowel: str, spec: GlideSpec, kind: str, cfg: dict
+) -> TrialPitch:
     """The true f0 and amplitude of one production.
 
     Parameters
@@ -312,9 +314,19 @@ def trial_pitch(rng: np.random.Generator, subject: VirtualSubject, vowel: str, s
     vib_phase = rng.uniform(0, 2 * np.pi)
     level_db = rng.normal(0.0, voice["level_sd_db"])
     shimmer_db = smooth_noise(rng, n, step, float(voice["drift_cutoff_hz"])) * float(voice["shimmer_db"])
-    info = {"kind": kind, "onset_lag_s": onset, "voice_end_s": t_end, "tracking_lag_s": lag,
-            "duration_scale": scale, "locked": False, "F_tilde_hz": np.nan, "jump_size_hz": np.nan,
-            "lock_start_s": np.nan, "lock_end_s": np.nan, "jump_s": np.nan}
+    info = {
+        "kind": kind,
+        "onset_lag_s": onset,
+        "voice_end_s": t_end,
+        "tracking_lag_s": lag,
+        "duration_scale": scale,
+        "locked": False,
+        "F_tilde_hz": np.nan,
+        "jump_size_hz": np.nan,
+        "lock_start_s": np.nan,
+        "lock_end_s": np.nan,
+        "jump_s": np.nan,
+    }
 
     # layer 1: the latent movement
     start, stop = y_on + e0, y_off + e1
@@ -364,8 +376,14 @@ def trial_pitch(rng: np.random.Generator, subject: VirtualSubject, vowel: str, s
         perturbed, t_enter, t_leave = modal_locking(t, latent, rising, y_lock, y_rel, jump)
         if np.isfinite(t_enter) and onset < t_enter and t_leave + jump < t_end:
             pitch = perturbed
-            info.update(locked=True, F_tilde_hz=f_tilde, jump_size_hz=size, lock_start_s=t_enter,
-                        lock_end_s=t_leave, jump_s=jump)
+            info.update(
+                locked=True,
+                F_tilde_hz=f_tilde,
+                jump_size_hz=size,
+                lock_start_s=t_enter,
+                lock_end_s=t_leave,
+                jump_s=jump,
+            )
         else:
             info.update(F_tilde_hz=f_tilde, jump_size_hz=size)
 

@@ -21,7 +21,7 @@ for s in range(1, 8):
     subject = f"S{s}"
     b = rng.normal(0, 0.03)
     trial = 0
-    for rep, (speed, direction, vowel) in product(range(2), product(("fast", "slow"), ("fall", "rise"), ("a", "i"))):
+    for _rep, (speed, direction, vowel) in product(range(2), product(("fast", "slow"), ("fall", "rise"), ("a", "i"))):
         trial += 1
         dr = 1 / 3 + b - 0.03 * (vowel == "i") + 0.01 * (direction == "rise") + rng.normal(0, 0.08)
         dr = float(np.clip(round(dr, 4), 0.0, 1.0))
@@ -36,10 +36,25 @@ for s in range(1, 8):
         reason = "" if not excluded else "pitch halving"
         if not full:
             reason = "not full"
-        rows.append(dict(subject=subject, trial=trial, vowel=vowel, direction=direction, speed=speed,
-                         full=full, excluded=excluded, exclusion_reason=reason, qualified=qualified,
-                         included=included, t_A=t_A, t_B=t_B, t_a=t_a, t_b=t_b,
-                         dr=dr if full else np.nan))
+        rows.append(
+            dict(
+                subject=subject,
+                trial=trial,
+                vowel=vowel,
+                direction=direction,
+                speed=speed,
+                full=full,
+                excluded=excluded,
+                exclusion_reason=reason,
+                qualified=qualified,
+                included=included,
+                t_A=t_A,
+                t_B=t_B,
+                t_a=t_a,
+                t_b=t_b,
+                dr=dr if full else np.nan,
+            )
+        )
 df = pd.DataFrame(rows)
 df.to_csv(Path(__file__).with_name("glides_fixture.csv"), index=False)
 print(df["included"].sum(), "included of", len(df))

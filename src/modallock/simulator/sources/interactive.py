@@ -116,8 +116,39 @@ def flow_step(u_old, d1, d2, drive_pa, extra_r, inv_dt, c_visc, c_iner, c_kin):
 
 
 @njit(cache=True)
-def rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, u_old, drive_pa, p_c, inv_dt, c_visc, c_iner, c_kin, inv_hh1,
-        m00, m01, m10, m11, k00, k01, k10, k11, g, h0, aero_coef, moment_area, k_hertz):
+def rhs(
+    x0,
+    x1,
+    x2,
+    x3,
+    x4,
+    x5,
+    x6,
+    x7,
+    p,
+    beta,
+    u_old,
+    drive_pa,
+    p_c,
+    inv_dt,
+    c_visc,
+    c_iner,
+    c_kin,
+    inv_hh1,
+    m00,
+    m01,
+    m10,
+    m11,
+    k00,
+    k01,
+    k10,
+    k11,
+    g,
+    h0,
+    aero_coef,
+    moment_area,
+    k_hertz,
+):
     """Right-hand side of the folds with the interactive flow (see :func:`.folds.fold_rhs`);
     ``u_old`` is the flow's momentum ``I U`` (Pa·s) at the start of the step."""
     d1 = x2 - x0 + g
@@ -132,21 +163,95 @@ def rhs(x0, x1, x2, x3, x4, x5, x6, x7, p, beta, u_old, drive_pa, p_c, inv_dt, c
 
 
 @njit(cache=True)
-def rk4(x, p0, pm, p1, beta, u_old, p_c, p_sub, dt, mi, kk, c_visc, c_iner, c_kin, inv_hh1,
-        g, h0, aero_coef, moment_area, k_hertz):
+def rk4(
+    x,
+    p0,
+    pm,
+    p1,
+    beta,
+    u_old,
+    p_c,
+    p_sub,
+    dt,
+    mi,
+    kk,
+    c_visc,
+    c_iner,
+    c_kin,
+    inv_hh1,
+    g,
+    h0,
+    aero_coef,
+    moment_area,
+    k_hertz,
+):
     """One RK4 step of the folds in place (P at the start, middle and end of the step)."""
     inv_dt = 1.0 / dt
-    a = (u_old, p_sub - p_c, p_c, inv_dt, c_visc, c_iner, c_kin, inv_hh1, mi[0, 0], mi[0, 1], mi[1, 0], mi[1, 1],
-         kk[0, 0], kk[0, 1], kk[1, 0], kk[1, 1], g, h0, aero_coef, moment_area, k_hertz)
+    a = (
+        u_old,
+        p_sub - p_c,
+        p_c,
+        inv_dt,
+        c_visc,
+        c_iner,
+        c_kin,
+        inv_hh1,
+        mi[0, 0],
+        mi[0, 1],
+        mi[1, 0],
+        mi[1, 1],
+        kk[0, 0],
+        kk[0, 1],
+        kk[1, 0],
+        kk[1, 1],
+        g,
+        h0,
+        aero_coef,
+        moment_area,
+        k_hertz,
+    )
     x0, x1, x2, x3, x4, x5, x6, x7 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]
     h = 0.5 * dt
     a0, a1, a2, a3, a4, a5, a6, a7 = rhs(x0, x1, x2, x3, x4, x5, x6, x7, p0, beta, *a)
-    b0, b1, b2, b3, b4, b5, b6, b7 = rhs(x0 + h * a0, x1 + h * a1, x2 + h * a2, x3 + h * a3,
-                                         x4 + h * a4, x5 + h * a5, x6 + h * a6, x7 + h * a7, pm, beta, *a)
-    c0, c1, c2, c3, c4, c5, c6, c7 = rhs(x0 + h * b0, x1 + h * b1, x2 + h * b2, x3 + h * b3,
-                                         x4 + h * b4, x5 + h * b5, x6 + h * b6, x7 + h * b7, pm, beta, *a)
-    e0, e1, e2, e3, e4, e5, e6, e7 = rhs(x0 + dt * c0, x1 + dt * c1, x2 + dt * c2, x3 + dt * c3,
-                                         x4 + dt * c4, x5 + dt * c5, x6 + dt * c6, x7 + dt * c7, p1, beta, *a)
+    b0, b1, b2, b3, b4, b5, b6, b7 = rhs(
+        x0 + h * a0,
+        x1 + h * a1,
+        x2 + h * a2,
+        x3 + h * a3,
+        x4 + h * a4,
+        x5 + h * a5,
+        x6 + h * a6,
+        x7 + h * a7,
+        pm,
+        beta,
+        *a,
+    )
+    c0, c1, c2, c3, c4, c5, c6, c7 = rhs(
+        x0 + h * b0,
+        x1 + h * b1,
+        x2 + h * b2,
+        x3 + h * b3,
+        x4 + h * b4,
+        x5 + h * b5,
+        x6 + h * b6,
+        x7 + h * b7,
+        pm,
+        beta,
+        *a,
+    )
+    e0, e1, e2, e3, e4, e5, e6, e7 = rhs(
+        x0 + dt * c0,
+        x1 + dt * c1,
+        x2 + dt * c2,
+        x3 + dt * c3,
+        x4 + dt * c4,
+        x5 + dt * c5,
+        x6 + dt * c6,
+        x7 + dt * c7,
+        p1,
+        beta,
+        *a,
+    )
     s = dt / 6.0
     x[0] = x0 + s * (a0 + 2.0 * b0 + 2.0 * c0 + e0)
     x[1] = x1 + s * (a1 + 2.0 * b1 + 2.0 * c1 + e1)
@@ -198,8 +303,35 @@ def modal_step_free(y, u, table):
 
 
 @njit(cache=True)
-def run_loop(x, u, y, pi0, step0, beta, p_steps, feedback, dt, rho, mi, kk, g, h0, c_visc, c_iner, c_kin, inv_hh1, p_sub,
-             aero_coef, moment_area, k_hertz, modal, damping, opening_limit, pressure_limit, out):
+def run_loop(
+    x,
+    u,
+    y,
+    pi0,
+    step0,
+    beta,
+    p_steps,
+    feedback,
+    dt,
+    rho,
+    mi,
+    kk,
+    g,
+    h0,
+    c_visc,
+    c_iner,
+    c_kin,
+    inv_hh1,
+    p_sub,
+    aero_coef,
+    moment_area,
+    k_hertz,
+    modal,
+    damping,
+    opening_limit,
+    pressure_limit,
+    out,
+):
     """Advance the interactive model ``len(p_steps) − 1`` steps; fill ``out`` (n_steps x 6).
 
     As :func:`.paper.run_loop`, with the volume flow ``u`` (m³/s) as the flow state,
@@ -231,8 +363,28 @@ def run_loop(x, u, y, pi0, step0, beta, p_steps, feedback, dt, rho, mi, kk, g, h
         p_c = rho * pi0 if feedback else 0.0
         p0 = p_steps[n]
         p1 = p_steps[n + 1]
-        rk4(x, p0, 0.5 * (p0 + p1), p1, beta, phi, p_c, p_sub, dt, mi, kk, c_visc, c_iner, c_kin, inv_hh1,
-            g, h0, aero_coef, moment_area, k_hertz)
+        rk4(
+            x,
+            p0,
+            0.5 * (p0 + p1),
+            p1,
+            beta,
+            phi,
+            p_c,
+            p_sub,
+            dt,
+            mi,
+            kk,
+            c_visc,
+            c_iner,
+            c_kin,
+            inv_hh1,
+            g,
+            h0,
+            aero_coef,
+            moment_area,
+            k_hertz,
+        )
         d1 = x[2] - x[0] + g
         d2 = x[3] - x[1] + h0
         if feedback:
@@ -296,37 +448,80 @@ class InteractiveSource(GlottalSource):
         fl = m.cfg["flow"]
         self.damping = damping_array(m.cfg["damping"], m.dt, float(modal_damping(fp.mass, fp.stiffness)[1].max()))
         h, length = fp.width_m, fp.length_m
-        self._before = (m.dt, m.rho, m.mass_inverse, fp.stiffness, fp.g_m, fp.h0_m,
-                        6.0 * float(fl["viscosity_pa_s"]) * length / h, m.rho * length / h,
-                        0.5 * float(fl["kinetic_coefficient"]) * m.rho / h**2, 1.0 / (h * fp.h1_m), m.p_sub,
-                        0.5 * m.rho * h * length * fp.h1_m**2, fp.moment_area_m2, fp.k_hertz, m.modal.table,
-                        self.damping, m.opening_limit, m.pressure_limit)
+        self._before = (
+            m.dt,
+            m.rho,
+            m.mass_inverse,
+            fp.stiffness,
+            fp.g_m,
+            fp.h0_m,
+            6.0 * float(fl["viscosity_pa_s"]) * length / h,
+            m.rho * length / h,
+            0.5 * float(fl["kinetic_coefficient"]) * m.rho / h**2,
+            1.0 / (h * fp.h1_m),
+            m.p_sub,
+            0.5 * m.rho * h * length * fp.h1_m**2,
+            fp.moment_area_m2,
+            fp.k_hertz,
+            m.modal.table,
+            self.damping,
+            m.opening_limit,
+            m.pressure_limit,
+        )
 
     def initial_state(self, controller=None) -> dict:
         m = self.model
-        return {"x": m.initial_state(), "u": 0.0, "y": np.zeros(2 * m.modal.n_modes), "pi0": 0.0, "step": 0,
-                "beta": 0.0}
+        return {
+            "x": m.initial_state(),
+            "u": 0.0,
+            "y": np.zeros(2 * m.modal.n_modes),
+            "pi0": 0.0,
+            "step": 0,
+            "beta": 0.0,
+        }
 
     def resume_state(self, final_state: dict, controller=None) -> dict:
         m = self.model
         y = final_state["y"].copy() if "y" in final_state else m.modal.to_modal(final_state["psi"], final_state["pi"])
         fp = m.folds
         u = float(final_state["u"]) if "u" in final_state else float(final_state["v"]) * fp.width_m * fp.h1_m
-        return {"x": final_state["x"].copy(), "u": u, "y": np.ascontiguousarray(y),
-                "pi0": float(final_state["pi"][0]), "step": 0, "beta": 0.0}
+        return {
+            "x": final_state["x"].copy(),
+            "u": u,
+            "y": np.ascontiguousarray(y),
+            "pi0": float(final_state["pi"][0]),
+            "step": 0,
+            "beta": 0.0,
+        }
 
     def advance(self, state, p_steps, feedback, out):
         status, step, state["u"], state["beta"], state["pi0"] = run_loop(
-            state["x"], state["u"], state["y"], state["pi0"], state["step"], state["beta"], p_steps, bool(feedback),
-            *self._before, out)
+            state["x"],
+            state["u"],
+            state["y"],
+            state["pi0"],
+            state["step"],
+            state["beta"],
+            p_steps,
+            bool(feedback),
+            *self._before,
+            out,
+        )
         state["step"] += len(p_steps) - 1
         return status, step
 
     def final_state(self, state):
         psi, pi = self.model.modal.from_modal(state["y"])
         u = state["u"]
-        return {"x": state["x"], "v": u / self.flow_area_m2, "u": u, "y": state["y"], "psi": psi, "pi": pi,
-                "beta_i": 0.0}
+        return {
+            "x": state["x"],
+            "v": u / self.flow_area_m2,
+            "u": u,
+            "y": state["y"],
+            "psi": psi,
+            "pi": pi,
+            "beta_i": 0.0,
+        }
 
     def operating_point(self):
         return self.wedge_parts() + [damping_words(self.model.cfg["damping"])]
@@ -334,5 +529,8 @@ class InteractiveSource(GlottalSource):
 
 def damping_words(d: dict) -> str:
     """``simulator.damping`` in words (``physics.csv``'s operating point)."""
-    return (f"damping ratio {d['damping_ratio']:g}, beta from P every {d['update_s'] * 1e3:g} ms"
-            if d["mode"] == "damping_ratio" else f"beta {d['beta_kg_s']:g} kg/s constant")
+    return (
+        f"damping ratio {d['damping_ratio']:g}, beta from P every {d['update_s'] * 1e3:g} ms"
+        if d["mode"] == "damping_ratio"
+        else f"beta {d['beta_kg_s']:g} kg/s constant"
+    )

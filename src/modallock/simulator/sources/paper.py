@@ -23,16 +23,39 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..folds import rk4_step
 from ..flow import flow_velocity
+from ..folds import rk4_step
 from ..status import STATUS_NONFINITE, STATUS_OK, STATUS_OPENING, STATUS_PRESSURE
 from ..tract import modal_step
-from .base import OUT_COLUMNS, GlottalSource
+from .base import GlottalSource
 
 
 @njit(cache=True)
-def run_loop(x, v, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance, c_g, p_sub,
-             aero_coef, moment_area, k_hertz, modal, ctrl, opening_limit, pressure_limit, out):
+def run_loop(
+    x,
+    v,
+    y,
+    pi0,
+    p_steps,
+    feedback,
+    dt,
+    rho,
+    mi,
+    kk,
+    g,
+    h0,
+    inertance,
+    c_g,
+    p_sub,
+    aero_coef,
+    moment_area,
+    k_hertz,
+    modal,
+    ctrl,
+    opening_limit,
+    pressure_limit,
+    out,
+):
     """Advance the coupled model ``len(p_steps) − 1`` steps; fill ``out`` (n_steps x 6).
 
     Parameters
@@ -90,8 +113,26 @@ def run_loop(x, v, y, pi0, p_steps, feedback, dt, rho, mi, kk, g, h0, inertance,
         p_c = rho * pi0 if feedback else 0.0
         p0 = p_steps[n]
         p1 = p_steps[n + 1]
-        rk4_step(x, p0, 0.5 * (p0 + p1), p1, beta, v, p_c, dt, mi, kk,
-                 g, h0, inertance, c_g, p_sub, aero_coef, moment_area, k_hertz)
+        rk4_step(
+            x,
+            p0,
+            0.5 * (p0 + p1),
+            p1,
+            beta,
+            v,
+            p_c,
+            dt,
+            mi,
+            kk,
+            g,
+            h0,
+            inertance,
+            c_g,
+            p_sub,
+            aero_coef,
+            moment_area,
+            k_hertz,
+        )
         d1 = x[2] - x[0] + g
         d2 = x[3] - x[1] + h0
         v_new = flow_velocity(v, d1, d2, dt, inertance, c_g, p_sub)
@@ -143,40 +184,80 @@ class PaperSource(GlottalSource):
     def __init__(self, model):
         super().__init__(model)
         m, fp = model, model.folds
-        self._before = (m.dt, m.rho, m.mass_inverse, fp.stiffness, fp.g_m, fp.h0_m, m.c_iner * fp.width_m * fp.h1_m,
-                        m.c_g, m.p_sub, 0.5 * m.rho * fp.width_m * fp.length_m * fp.h1_m**2, fp.moment_area_m2,
-                        fp.k_hertz, m.modal.table)
+        self._before = (
+            m.dt,
+            m.rho,
+            m.mass_inverse,
+            fp.stiffness,
+            fp.g_m,
+            fp.h0_m,
+            m.c_iner * fp.width_m * fp.h1_m,
+            m.c_g,
+            m.p_sub,
+            0.5 * m.rho * fp.width_m * fp.length_m * fp.h1_m**2,
+            fp.moment_area_m2,
+            fp.k_hertz,
+            m.modal.table,
+        )
 
     def initial_state(self, controller=None) -> dict:
         m = self.model
-        return {"x": m.initial_state(), "v": 0.0, "y": np.zeros(2 * m.modal.n_modes), "pi0": 0.0,
-                "ctrl": (controller or m.controller).as_array(m.dt)}
+        return {
+            "x": m.initial_state(),
+            "v": 0.0,
+            "y": np.zeros(2 * m.modal.n_modes),
+            "pi0": 0.0,
+            "ctrl": (controller or m.controller).as_array(m.dt),
+        }
 
     def resume_state(self, final_state: dict, controller=None) -> dict:
         m = self.model
         y = final_state["y"].copy() if "y" in final_state else m.modal.to_modal(final_state["psi"], final_state["pi"])
         ctrl = (controller or m.controller).as_array(m.dt)
         ctrl[1] = final_state["beta_i"]
-        return {"x": final_state["x"].copy(), "v": float(final_state["v"]), "y": np.ascontiguousarray(y),
-                "pi0": float(final_state["pi"][0]), "ctrl": ctrl}
+        return {
+            "x": final_state["x"].copy(),
+            "v": float(final_state["v"]),
+            "y": np.ascontiguousarray(y),
+            "pi0": float(final_state["pi"][0]),
+            "ctrl": ctrl,
+        }
 
     def advance(self, state, p_steps, feedback, out):
         m = self.model
         status, step, state["v"], beta_i, state["pi0"] = run_loop(
-            state["x"], state["v"], state["y"], state["pi0"], p_steps, bool(feedback), *self._before, state["ctrl"],
-            m.opening_limit, m.pressure_limit, out)
+            state["x"],
+            state["v"],
+            state["y"],
+            state["pi0"],
+            p_steps,
+            bool(feedback),
+            *self._before,
+            state["ctrl"],
+            m.opening_limit,
+            m.pressure_limit,
+            out,
+        )
         state["ctrl"][1] = beta_i
         return status, step
 
     def final_state(self, state):
         psi, pi = self.model.modal.from_modal(state["y"])
-        return {"x": state["x"], "v": state["v"], "y": state["y"], "psi": psi, "pi": pi,
-                "beta_i": float(state["ctrl"][1])}
+        return {
+            "x": state["x"],
+            "v": state["v"],
+            "y": state["y"],
+            "psi": psi,
+            "pi": pi,
+            "beta_i": float(state["ctrl"][1]),
+        }
 
     def amplitude(self, out):
         return out[:, 5]
 
     def operating_point(self):
         dc = self.model.cfg["damping_controller"]
-        return self.wedge_parts() + [f"beta by the amplitude controller ({dc['envelope_s'] * 1e3:g} ms proportional, "
-                                     f"{dc['update_s'] * 1e3:g} ms integral)"]
+        return self.wedge_parts() + [
+            f"beta by the amplitude controller ({dc['envelope_s'] * 1e3:g} ms proportional, "
+            f"{dc['update_s'] * 1e3:g} ms integral)"
+        ]

@@ -43,8 +43,32 @@ from .base import GlottalSource
 from .interactive import backward_euler_flow, modal_free, modal_step_free
 
 #: Entries of the constants array of the compiled loop (:meth:`TwoMassFolds.constants`).
-CONSTANTS = ("m1", "m2", "k1", "k2", "kc", "d1", "d2", "r1_open", "r2_open", "r1_contact", "r2_contact", "eta1",
-             "eta2", "h1", "h2", "eta_h1", "eta_h2", "a0", "lg", "rho", "mu", "k_entrance", "p_sub", "trapezoidal")
+CONSTANTS = (
+    "m1",
+    "m2",
+    "k1",
+    "k2",
+    "kc",
+    "d1",
+    "d2",
+    "r1_open",
+    "r2_open",
+    "r1_contact",
+    "r2_contact",
+    "eta1",
+    "eta2",
+    "h1",
+    "h2",
+    "eta_h1",
+    "eta_h2",
+    "a0",
+    "lg",
+    "rho",
+    "mu",
+    "k_entrance",
+    "p_sub",
+    "trapezoidal",
+)
 
 #: ``simulator.two_mass.flow_step`` values: the flow's integration rule (1 = trapezoidal).
 FLOW_STEPS = {"backward_euler": 0.0, "trapezoidal": 1.0}
@@ -97,8 +121,9 @@ class TwoMassFolds:
 
         w2, phi = eigh(self.stiffness, self.mass)
         r = np.diag(self.damping(self.zeta_open))
-        return np.array([phi[:, i] @ r @ phi[:, i] / (2.0 * np.sqrt(w2[i]) * (phi[:, i] @ self.mass @ phi[:, i]))
-                         for i in range(2)])
+        return np.array(
+            [phi[:, i] @ r @ phi[:, i] / (2.0 * np.sqrt(w2[i]) * (phi[:, i] @ self.mass @ phi[:, i])) for i in range(2)]
+        )
 
     def eigenfrequencies_hz(self, q: float = 1.0) -> np.ndarray:
         """Undamped eigenfrequencies (Hz) of one fold at tension Q (no flow)."""
@@ -106,16 +131,32 @@ class TwoMassFolds:
 
         return q * np.sqrt(eigh(self.stiffness, self.mass, eigvals_only=True)) / (2 * np.pi)
 
-    def constants(self, rho: float, mu: float, k_entrance: float, p_sub: float,
-                  flow_step: str = "trapezoidal") -> np.ndarray:
+    def constants(
+        self, rho: float, mu: float, k_entrance: float, p_sub: float, flow_step: str = "trapezoidal"
+    ) -> np.ndarray:
         """The constants array of :func:`run_loop` (:data:`CONSTANTS`); ``flow_step`` one of
         :data:`FLOW_STEPS`."""
         if flow_step not in FLOW_STEPS:
             raise ValueError(f"simulator.two_mass.flow_step must be one of {', '.join(FLOW_STEPS)}, got {flow_step!r}")
         ro, rc = self.damping(self.zeta_open), self.damping(self.zeta_contact)
-        values = (*self.masses_kg, *self.springs_n_m, self.coupling_n_m, *self.thickness_m, *ro, *rc,
-                  *self.spring_cubic_m2, *self.contact_stiffness_n_m, *self.contact_cubic_m2, self.rest_area_m2,
-                  self.width_m, rho, mu, k_entrance, p_sub, FLOW_STEPS[flow_step])
+        values = (
+            *self.masses_kg,
+            *self.springs_n_m,
+            self.coupling_n_m,
+            *self.thickness_m,
+            *ro,
+            *rc,
+            *self.spring_cubic_m2,
+            *self.contact_stiffness_n_m,
+            *self.contact_cubic_m2,
+            self.rest_area_m2,
+            self.width_m,
+            rho,
+            mu,
+            k_entrance,
+            p_sub,
+            FLOW_STEPS[flow_step],
+        )
         return np.array(values, float)
 
 
@@ -126,14 +167,17 @@ def two_mass_parameters(cfg: dict) -> TwoMassFolds:
     s = float(cfg["glottal_length_mm"]) / float(cfg["reference_length_mm"])
     springs = np.asarray(cfg["springs_n_m"], float) * s
     return TwoMassFolds(
-        masses_kg=np.asarray(cfg["masses_g"], float) * 1e-3 * s, springs_n_m=springs,
-        coupling_n_m=float(cfg["coupling_n_m"]) * s, thickness_m=np.asarray(cfg["thickness_mm"], float) * 1e-3,
+        masses_kg=np.asarray(cfg["masses_g"], float) * 1e-3 * s,
+        springs_n_m=springs,
+        coupling_n_m=float(cfg["coupling_n_m"]) * s,
+        thickness_m=np.asarray(cfg["thickness_mm"], float) * 1e-3,
         zeta_open=np.asarray(cfg["damping_ratio_open"], float),
         zeta_contact=np.asarray(cfg["damping_ratio_contact"], float),
         spring_cubic_m2=np.asarray(cfg["spring_cubic_per_cm2"], float) * 1e4,
         contact_stiffness_n_m=np.asarray(cfg["contact_stiffness_ratio"], float) * springs,
         contact_cubic_m2=np.asarray(cfg["contact_cubic_per_cm2"], float) * 1e4,
-        rest_area_m2=float(cfg["rest_area_cm2"]) * 1e-4 * s, width_m=float(cfg["glottal_length_mm"]) * 1e-3,
+        rest_area_m2=float(cfg["rest_area_cm2"]) * 1e-4 * s,
+        width_m=float(cfg["glottal_length_mm"]) * 1e-3,
     )
 
 
@@ -236,8 +280,7 @@ def rhs(x1, x2, v1, v2, q, phi_old, f_old, p_c, h, inv_dt, cst):
     p_sub = cst[22]
     u = stage_flow(phi_old, f_old, a1, a2, p_sub - p_c, h, inv_dt, cst)
     p1, p2 = mass_pressures(a1, a2, u, p_c, p_sub, cst)
-    return (q * mass_force(x1, x2, v1, q, p1, 0, cst) / cst[0],
-            q * mass_force(x2, x1, v2, q, p2, 1, cst) / cst[1])
+    return (q * mass_force(x1, x2, v1, q, p1, 0, cst) / cst[0], q * mass_force(x2, x1, v2, q, p2, 1, cst) / cst[1])
 
 
 @njit(cache=True)
@@ -254,10 +297,32 @@ def rk4(x, q0, qm, q1, phi_old, f_old, p_c0, p_c1, dt, cst):
     x1, x2, v1, v2 = x[0], x[1], x[2], x[3]
     a1, a2 = rhs(x1, x2, v1, v2, q0, phi_old, f_old, p_c0, 0.0, inv_dt, cst)
     b1, b2 = rhs(x1 + h * v1, x2 + h * v2, v1 + h * a1, v2 + h * a2, qm, phi_old, f_old, p_cm, h, inv_dt, cst)
-    c1, c2 = rhs(x1 + h * (v1 + h * a1), x2 + h * (v2 + h * a2), v1 + h * b1, v2 + h * b2, qm, phi_old, f_old, p_cm,
-                 h, inv_dt, cst)
-    e1, e2 = rhs(x1 + dt * (v1 + h * b1), x2 + dt * (v2 + h * b2), v1 + dt * c1, v2 + dt * c2, q1, phi_old, f_old,
-                 p_c1, dt, inv_dt, cst)
+    c1, c2 = rhs(
+        x1 + h * (v1 + h * a1),
+        x2 + h * (v2 + h * a2),
+        v1 + h * b1,
+        v2 + h * b2,
+        qm,
+        phi_old,
+        f_old,
+        p_cm,
+        h,
+        inv_dt,
+        cst,
+    )
+    e1, e2 = rhs(
+        x1 + dt * (v1 + h * b1),
+        x2 + dt * (v2 + h * b2),
+        v1 + dt * c1,
+        v2 + dt * c2,
+        q1,
+        phi_old,
+        f_old,
+        p_c1,
+        dt,
+        inv_dt,
+        cst,
+    )
     s = dt / 6.0
     x[0] = x1 + s * (v1 + 2.0 * (v1 + h * a1) + 2.0 * (v1 + h * b1) + (v1 + dt * c1))
     x[1] = x2 + s * (v2 + 2.0 * (v2 + h * a2) + 2.0 * (v2 + h * b2) + (v2 + dt * c2))
@@ -266,8 +331,7 @@ def rk4(x, q0, qm, q1, phi_old, f_old, p_c0, p_c1, dt, cst):
 
 
 @njit(cache=True)
-def run_loop(x, u, y, pi0, pi0_prev, q_steps, feedback, dt, inv_area, cst, modal, opening_limit, pressure_limit,
-             out):
+def run_loop(x, u, y, pi0, pi0_prev, q_steps, feedback, dt, inv_area, cst, modal, opening_limit, pressure_limit, out):
     """Advance the two-mass model ``len(q_steps) − 1`` steps; fill ``out`` (n_steps x 6).
 
     As :func:`.interactive.run_loop` (the flow and the tract solved together; ``inv_area``
@@ -345,34 +409,66 @@ class TwoMassSource(GlottalSource):
         super().__init__(model)
         fl = model.cfg["flow"]
         tm = model.cfg["two_mass"]
-        self.constants = model.folds.constants(model.rho, float(fl["viscosity_pa_s"]), float(tm["entrance_loss"]),
-                                               model.p_sub, tm["flow_step"])
+        self.constants = model.folds.constants(
+            model.rho, float(fl["viscosity_pa_s"]), float(tm["entrance_loss"]), model.p_sub, tm["flow_step"]
+        )
         self.zeta = float(model.folds.modal_damping_ratios().max())
 
     def initial_state(self, controller=None) -> dict:
         m = self.model
         d = m.initial_scale * m.cfg["initial"]["displacement_mm"] * 1e-3  # both sections opened by d
-        return {"x": np.array([d / 2, d / 2, 0.0, 0.0]), "u": 0.0, "y": np.zeros(2 * m.modal.n_modes), "pi0": 0.0,
-                "pi0_prev": 0.0}
+        return {
+            "x": np.array([d / 2, d / 2, 0.0, 0.0]),
+            "u": 0.0,
+            "y": np.zeros(2 * m.modal.n_modes),
+            "pi0": 0.0,
+            "pi0_prev": 0.0,
+        }
 
     def resume_state(self, final_state: dict, controller=None) -> dict:
         m = self.model
         y = final_state["y"].copy() if "y" in final_state else m.modal.to_modal(final_state["psi"], final_state["pi"])
         pi0 = float(final_state["pi"][0])
-        return {"x": final_state["x"].copy(), "u": float(final_state["u"]), "y": np.ascontiguousarray(y),
-                "pi0": pi0, "pi0_prev": float(final_state.get("pi0_prev", pi0))}
+        return {
+            "x": final_state["x"].copy(),
+            "u": float(final_state["u"]),
+            "y": np.ascontiguousarray(y),
+            "pi0": pi0,
+            "pi0_prev": float(final_state.get("pi0_prev", pi0)),
+        }
 
     def advance(self, state, p_steps, feedback, out):
         m = self.model
         status, step, state["u"], state["pi0"], state["pi0_prev"] = run_loop(
-            state["x"], state["u"], state["y"], state["pi0"], state["pi0_prev"], p_steps, bool(feedback), m.dt, 1.0 / self.flow_area_m2,
-            self.constants, m.modal.table, m.opening_limit, m.pressure_limit, out)
+            state["x"],
+            state["u"],
+            state["y"],
+            state["pi0"],
+            state["pi0_prev"],
+            p_steps,
+            bool(feedback),
+            m.dt,
+            1.0 / self.flow_area_m2,
+            self.constants,
+            m.modal.table,
+            m.opening_limit,
+            m.pressure_limit,
+            out,
+        )
         return status, step
 
     def final_state(self, state):
         psi, pi = self.model.modal.from_modal(state["y"])
-        return {"x": state["x"], "u": state["u"], "v": state["u"] / self.flow_area_m2, "y": state["y"], "psi": psi,
-                "pi": pi, "pi0_prev": state["pi0_prev"], "beta_i": 0.0}
+        return {
+            "x": state["x"],
+            "u": state["u"],
+            "v": state["u"] / self.flow_area_m2,
+            "y": state["y"],
+            "psi": psi,
+            "pi": pi,
+            "pi0_prev": state["pi0_prev"],
+            "beta_i": 0.0,
+        }
 
     def describe_state(self, state):
         return f"masses x1, x2 = {np.array2string(state['x'][:2] * 1e3, precision=4)} mm"
@@ -386,6 +482,9 @@ class TwoMassSource(GlottalSource):
     def operating_point(self):
         c = self.model.cfg["two_mass"]
         fp = self.model.folds
-        return [f"two-mass folds (Ishizaka & Flanagan 1972 per unit length) l_g {c['glottal_length_mm']:g} mm",
-                f"A0 {fp.rest_area_m2 * 1e4:.4g} cm^2", f"zeta open {c['damping_ratio_open'][0]:g}/"
-                f"{c['damping_ratio_open'][1]:g}", f"p_sub {self.model.p_sub:g} Pa"]
+        return [
+            f"two-mass folds (Ishizaka & Flanagan 1972 per unit length) l_g {c['glottal_length_mm']:g} mm",
+            f"A0 {fp.rest_area_m2 * 1e4:.4g} cm^2",
+            f"zeta open {c['damping_ratio_open'][0]:g}/{c['damping_ratio_open'][1]:g}",
+            f"p_sub {self.model.p_sub:g} Pa",
+        ]
