@@ -618,7 +618,7 @@ simulator:
     # where the [ø:] stand-in glides lock at F1 and are released (with 1.4 times this
     # moment f0 stayed locked at F1 to the end of the falling glide; with 0.43 times it,
     # the feasibility study's H0 = 6 mm, there was frequency pulling but no jump).
-    # 0.42–0.44 mm all meet every acceptance check (perf/simulator_robustness.py).
+    # 0.42–0.44 mm all meet every acceptance check (studies/simulator_robustness.py).
     length_mm: 5.0
     spring_offset_mm: 2.0
     width_mm: 12.0
@@ -855,7 +855,7 @@ simulator:
     # "trapezoidal" (second order; the RK4 stages see the momentum integrated to their own
     # time and p_c extrapolated linearly over the step) or "backward_euler" (first order, the
     # interactive source's rule; the whole step's value at every stage, p_c held).
-    # Measured in docs/simulator-physics.md (perf/simulator_twomass_step_convergence.py).
+    # Measured in docs/simulator-physics.md (studies/simulator_twomass_step_convergence.py).
     flow_step: trapezoidal
   # Damping law of the interactive source (simulator/sources/interactive.py): "damping_ratio"
   # sets β every update_s from P so that the folds' larger modal damping ratio is
@@ -881,12 +881,12 @@ simulator:
       folds:
         # RECONSTRUCTION, chosen so that the model self-oscillates at all (a scan of
         # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}:
-        # perf/simulator_interactive_scan.py): a glottis of 1.2 mm at the trachea end
+        # studies/simulator_interactive_scan.py): a glottis of 1.2 mm at the trachea end
         # (6 mm: no oscillation at any ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
         # coefficient 1e6 N/m^1.5 keeps the fold overlap near 0.1 mm (1e3: 0.65 mm). H0 = 1.2
         # mm was found with the wall loss at ζ = 0.03 (with the velocity counted against the
         # instantaneous drive: 15 of 16 glides within every limit; 1.0 mm: 13, 1.1: 14, 1.3:
-        # 11, 1.4: 12; perf/simulator_interactive_glides.py) and kept at ζ = 0.1.
+        # 11, 1.4: 12; studies/simulator_interactive_glides.py) and kept at ζ = 0.1.
         h0_mm: 1.2
         hertz_n_m1_5: 1.0e+6
       tract:
@@ -910,7 +910,7 @@ simulator:
       # of the [i] and rising [ɑ] glides, never on [ø:] (docs/simulator-physics.md). At the
       # lower values a scan found (0.03 with H0 1.2 mm, chosen so that the folds oscillate
       # more) the exit velocity reaches 1.14–1.87 sqrt(2 p_sub/ρ) on every glide that closes
-      # (perf/simulator_interactive_glides.py --override '{damping: {damping_ratio: 0.03}}').
+      # (studies/simulator_interactive_glides.py --override '{damping: {damping_ratio: 0.03}}').
       damping: {mode: damping_ratio, damping_ratio: 0.1, update_s: 0.1, beta_kg_s: 0.005}
     # Ishizaka & Flanagan's two-mass folds with flow separation (simulator.two_mass), the
     # interactive source's momentum flow and its tract (yielding walls, measured areas).

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -32,15 +33,13 @@ import numpy as np
 import pandas as pd
 import soundfile as sf
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "src"))
+from modallock.config import load_config
+from modallock.stimuli.sounds import GlideSpec, reference_glide
 
-from modallock.config import load_config  # noqa: E402
-from modallock.stimuli.sounds import GlideSpec, reference_glide  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 CHILD = """
 import json, resource, sys
-sys.path.insert(0, {src!r})
 from modallock.analysis.alignment import align_subject
 from modallock.config import load_config
 config = load_config({config!r})
@@ -140,13 +139,14 @@ def main() -> None:
         print(f"trials={n_trials}")
         for name in args.paths:
             code = CHILD.format(
-                src=str(ROOT / "src"),
                 config=str(config_path),
                 folder=str(folder),
                 sync=PATHS[name],
                 playback=str(playback),
             )
-            proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+            # the child imports this checkout's package, wherever modallock is installed
+            env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+            proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False, env=env)
             if proc.returncode:
                 print(f"alignment_{name}_error={proc.stderr.strip().splitlines()[-1]}")
                 continue

@@ -17,7 +17,7 @@ Prints (``name=value`` lines)
 from __future__ import annotations
 
 import argparse
-import sys
+import importlib.util
 import tempfile
 import time
 import tracemalloc
@@ -81,10 +81,14 @@ def memory(minutes: float, config: dict, folder: Path) -> None:
 
 
 def alignment(config: dict, repeats: int) -> None:
-    sys.path.insert(0, str(ROOT))
     from modallock.stimuli.session import schedule, session_playback
     from modallock.stimuli.sounds import GlideSpec, cue, reference_glide
-    from tests.analysis.test_alignment import ORDER, make_recording  # the tests' synthetic session
+
+    # the tests' synthetic session, read from its file (the tests are not a package on the path)
+    spec = importlib.util.spec_from_file_location("test_alignment", ROOT / "tests" / "analysis" / "test_alignment.py")
+    test_alignment = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(test_alignment)
+    ORDER, make_recording = test_alignment.ORDER, test_alignment.make_recording
 
     fs = 16000
     stimuli_cfg = {**config["stimuli"], "sample_rate_hz": fs}

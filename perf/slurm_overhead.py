@@ -35,11 +35,10 @@ import tempfile
 import time
 from pathlib import Path
 
-PROJECT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(PROJECT / "src"))
+from modallock import reproduce
+from modallock.reproduce import differing_outputs, output_files
 
-from modallock import reproduce  # noqa: E402
-from modallock.reproduce import differing_outputs, output_files  # noqa: E402
+PROJECT = Path(__file__).resolve().parents[1]
 
 #: the project's bound: the Slurm run within this factor of the local run's wall time
 MAX_RATIO = 2.0

@@ -3,7 +3,7 @@ the creation time).
 
 Used by the tests (temporary copies on tiny configs), by the cluster test and
 ``perf/slurm_overhead.py`` to compare a run under the Slurm profile with a local
-``--cores 2`` run of the same workflow, and by ``perf/insilico_voicing_convention.py``.
+``--cores 2`` run of the same workflow, and by ``studies/insilico_voicing_convention.py``.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@ or a noise floor added (in a temporary folder) is analysed, and its DRs agree wi
 recording's (docs/recordings.md, "Recordings as labs make them").
 
 The subject: a ``pass`` virtual subject of four blocks (96 glides, seed 4242), the same as
-``python perf/lab_recordings.py``.
+``python studies/lab_recordings.py``.
 """
 
 from __future__ import annotations
@@ -93,7 +93,7 @@ def test_a_floor_20_db_under_the_voice_no_longer_rejects_the_subject(lab, config
     "is lost and no octave error made; the quiet trials' f0 scatters by a median 8-12 cents frame "
     "to frame and moves the crossings of f_A, f_a, f_b, f_B; DR within 0.02 on 69.8 % (20 dB SNR) "
     "and 59.4 % (-40 dBFS floor) of 96 full glides; spectral subtraction and a 1200 Hz low-pass "
-    "(perf/lab_recordings.py --denoise) reach 95.8 % and 93.8 % at best, not 95 % on both",
+    "(studies/lab_recordings.py --denoise) reach 95.8 % and 93.8 % at best, not 95 % on both",
 )
 @pytest.mark.parametrize("name", ["snr_20db", "floor_-40dbfs"])
 def test_a_floor_20_db_under_the_voice_keeps_the_drs(lab, config, name):

@@ -2,7 +2,7 @@
 
 Skipped without the optional extra ``peer``. One shape only, JD3's [ø] (F1 318 Hz from VTL's
 transfer function, inside the glide's 150-450 Hz): the sweep's pooled F1 within 3 %, Praat's
-Burg beside it far off (perf/formants_accuracy.py measures all six vowels; on others the sweep
+Burg beside it far off (studies/formants_accuracy.py measures all six vowels; on others the sweep
 fails, docs/formants.md).
 """
 

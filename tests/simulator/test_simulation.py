@@ -146,7 +146,7 @@ def test_a_one_frame_pitch_excursion_is_not_a_jump(config):
 
 
 def test_every_acceptance_check_passes_with_its_margin(config, glides):
-    """The same checks as a table (what perf/simulator_robustness.py reports)."""
+    """The same checks as a table (what studies/simulator_robustness.py reports)."""
     checks = acceptance_checks(glides, config["simulator"])
     failed = [f"{c.name}: {c.value:.4g} (limit {c.limit:.4g})" for c in checks if not c.passed]
     assert not failed, "\n".join(failed)

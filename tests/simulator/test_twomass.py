@@ -75,7 +75,7 @@ def test_the_flow_steps_solve_their_own_equations(sim):
 def test_the_paper_rise_jump_holds_at_half_the_step(config, sim, calibration):
     """The trapezoidal flow at dt = 20 µs: the [ø:] rise's jump figures move by 4.3 Hz and its f0 track by
     1.0 Hz at dt/2 (step check limits 5 Hz each; backward Euler: 9.3 and 3.4 Hz,
-    perf/simulator_twomass_step_convergence.py)."""
+    studies/simulator_twomass_step_convergence.py)."""
     from modallock.simulator.diagnostics import track_difference
     from modallock.simulator.glides import paper_glides, run_glide, trajectory
     from modallock.simulator.jumps import analyse_glide, jump_difference
@@ -108,7 +108,7 @@ def test_calibration_covers_the_glides_and_is_nearly_proportional_to_q(calibrati
 def test_threshold_from_rest_at_pc0_is_within_half_and_twice_titze(config, sim, calibration, f_tilde):
     """Titze (1992), female: 0.14 + 0.06 (F0/190)² kPa; a grid from 0.5x to 2x of it, 9 points (19 % apart):
     the lowest point must not oscillate, a later one must (measured 1.19-1.48x,
-    perf/simulator_twomass_threshold.py)."""
+    studies/simulator_twomass_threshold.py)."""
     q = float(schedule_from(calibration, "rise").p_of(f_tilde))
     titze = float(titze_threshold_pa(f_tilde))
     grid = titze * np.geomspace(0.5, 2.0, 9)

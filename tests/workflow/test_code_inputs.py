@@ -190,7 +190,7 @@ def test_editing_any_module_reruns_exactly_the_rules_whose_scripts_import_it(par
         assert rerun == importers, module
         used |= rerun and {module}
     # every module is run by some rule, but the parse-time helpers, the acceptance measures
-    # that only perf/ and the tests run, and the report's browser check (tests, docs)
+    # that only studies/ and the tests run, and the report's browser check (tests, docs)
     not_run_by_rules = {
         SRC / "modallock" / name
         for name in (

@@ -1,5 +1,5 @@
 """VocalTractLab glides as input of the formants stage: an accuracy check with a known F1 (run by
-perf/formants_accuracy.py and the tests, not by a rule).
+studies/formants_accuracy.py and the tests, not by a rule).
 
 A VTL run (:func:`modallock.simulator.peer_vtl.run_vtl`) commands F0 up and back down; its
 rising and falling halves become two :class:`~modallock.formants.subject.GlideAudio`, with

@@ -1,8 +1,8 @@
 """How well the analysis stage recovers the in-silico singers' own f0 and DR.
 
-The figures of ``perf/insilico_accuracy.py`` and ``perf/insilico_voicing_convention.py``: a
+The figures of ``studies/insilico_accuracy.py`` and ``studies/insilico_voicing_convention.py``: a
 gain's cohort (``results/insilico/g{gain}/``) against each singer's ``truth.csv`` (the
-simulator's own cycle-by-cycle f0), with the functions that ``perf/analysis_accuracy.py``
+simulator's own cycle-by-cycle f0), with the functions that ``studies/analysis_accuracy.py``
 uses for the synthetic cohort.
 """
 

@@ -2,7 +2,7 @@
 
 Paper, "f0–F1 crossover" and "Glides near subharmonics of F1"; the checks are those of
 the simulator's acceptance (tests/simulator/test_simulation.py asserts each one, and
-``perf/simulator_robustness.py`` runs them around the configured parameters):
+``studies/simulator_robustness.py`` runs them around the configured parameters):
 
 * with feedback the rising glide jumps by at least 100 Hz (``jump_to − jump_from``, the
   fast part of the jump only) from below 0.9 F1 and locks within 5 % of F1 for more

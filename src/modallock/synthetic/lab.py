@@ -2,7 +2,7 @@
 harmonics, a noise floor (docs/recordings.md, "Recordings as labs make them").
 
 Pure functions that add one such contamination to a clean recording (a virtual subject's
-``session.wav``), for the tests and ``perf/lab_recordings.py``: the analysis of the
+``session.wav``), for the tests and ``studies/lab_recordings.py``: the analysis of the
 contaminated copy is compared with that of the clean one. Deterministic: the noise comes
 from the ``rng`` given.
 """

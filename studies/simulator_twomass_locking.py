@@ -8,7 +8,7 @@ above simulator.physics.limits.step_jump_diff_hz). [ɑ] (F1 far above the glides
 experiment's fast glides, where a hysteretic jump would be a jump on both. Figures are
 simulator/locking.py's; VocalTractLab's are the project's (docs/simulator-peer.md).
 
-    python perf/simulator_twomass_locking.py [--p-sub 1000]
+    python studies/simulator_twomass_locking.py [--p-sub 1000]
 """
 
 from __future__ import annotations

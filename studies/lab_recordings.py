@@ -3,7 +3,7 @@ a noise floor added, against the analysis of the clean recording.
 
 Run from the project root::
 
-    python perf/lab_recordings.py [--blocks 4] [--seed 4242] [--before MAIN_COPY]
+    python studies/lab_recordings.py [--blocks 4] [--seed 4242]
 
 Writes a ``pass`` virtual subject (``--blocks`` blocks of 24 trials) into a temporary
 folder, adds each contamination of :func:`modallock.synthetic.lab.lab_cases` to a copy
@@ -12,9 +12,9 @@ the clean recording's full glides whose DR is within 0.02 (``dr_agreement``), th
 of full glides, the schedule flags, whether the audio was conditioned, the noise floor,
 DC and hum measured; a failed subject prints its message. ``control_highpass`` is the
 clean recording high-passed (as a conditioned one is analysed): how much of a
-disagreement comes from Praat's sensitivity alone. ``--before DIR`` analyses the same
-recordings with the package and config of another checkout (``git archive c550358``):
-the figures before this intake.
+disagreement comes from Praat's sensitivity alone. The figures before this intake were
+measured at c550358 with a ``--before`` option this script had then (``git show
+c550358:perf/lab_recordings.py``).
 
 ``--denoise METHOD ...`` (with ``--cases snr_20db floor_-40dbfs clean``) analyses instead
 copies of each case first denoised as a phonetician's toolchain would for a stationary
@@ -43,25 +43,16 @@ import numpy as np
 import soundfile as sf
 from scipy import signal
 
+from modallock.analysis.layout import RecordingError
+from modallock.analysis.pitch import extract_f0
+from modallock.analysis.recordings import load_recording
+from modallock.analysis.subject import analyse_subject
+from modallock.config import load_config
+from modallock.stimuli.trials import make_trial_list
+from modallock.synthetic import write_subject
+from modallock.synthetic.lab import dr_agreement, lab_cases
+
 ROOT = Path(__file__).resolve().parents[1]
-# --before PROJECT: analyse with another checkout's package and config (e.g. a `git archive`
-# of main), the contaminations still from this one's modallock.synthetic.lab
-BEFORE = Path(sys.argv[sys.argv.index("--before") + 1]) if "--before" in sys.argv else None
-sys.path.insert(0, str(ROOT / "src"))
-from modallock.synthetic.lab import dr_agreement, lab_cases  # noqa: E402
-
-if BEFORE is not None:
-    for name in [m for m in sys.modules if m == "modallock" or m.startswith("modallock.")]:
-        del sys.modules[name]
-    sys.path.insert(0, str(BEFORE / "src"))
-
-from modallock.analysis.layout import RecordingError  # noqa: E402
-from modallock.analysis.pitch import extract_f0  # noqa: E402
-from modallock.analysis.recordings import load_recording  # noqa: E402
-from modallock.analysis.subject import analyse_subject  # noqa: E402
-from modallock.config import load_config  # noqa: E402
-from modallock.stimuli.trials import make_trial_list  # noqa: E402
-from modallock.synthetic import write_subject  # noqa: E402
 
 #: Denoising experiments (``--denoise``): name -> (over-subtraction, spectral floor), None = none;
 #: ``berouti`` takes the over-subtraction from each frame's SNR.
@@ -125,11 +116,10 @@ def main() -> None:
     ap.add_argument("--blocks", type=int, default=4)
     ap.add_argument("--seed", type=int, default=4242)
     ap.add_argument("--cases", nargs="*", default=None)
-    ap.add_argument("--before", type=Path, default=None, help="another project checkout to analyse with")
     ap.add_argument("--denoise", nargs="*", default=None, help="denoising experiments, e.g. boll4+lowpass")
     ap.add_argument("--by-glide", action="store_true", help="which reference point moves, and why")
     args = ap.parse_args()
-    cfg = load_config((args.before or ROOT) / "config" / "config.yaml")
+    cfg = load_config(ROOT / "config" / "config.yaml")
     a = cfg["analysis"]
     with tempfile.TemporaryDirectory() as tmp:
         clean = Path(tmp, "clean", "S")

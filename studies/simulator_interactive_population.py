@@ -2,7 +2,7 @@
 ``simulation_population`` rule makes it, into a scratch directory (default /tmp):
 predicted_population.csv, predicted_effect.csv and the figure, and a summary.
 
-    python perf/simulator_interactive_population.py [--out /tmp/modallock_population]
+    python studies/simulator_interactive_population.py [--out /tmp/modallock_population]
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Run the analysis first (``snakemake --cores 2 stage_analysis``), then::
 
-    OPENBLAS_NUM_THREADS=1 python perf/formants_accuracy.py [--results results] [--vtl-cache DIR] [--no-vtl]
+    OPENBLAS_NUM_THREADS=1 python studies/formants_accuracy.py [--results results] [--vtl-cache DIR] [--no-vtl]
         [--conditional]
 
 ``--conditional`` gives each glide the interval conditional on the subject's pooled fit

@@ -7,8 +7,8 @@ glide, the glide at dt/2) and prints one line per glide: the checked figures of
 ``physics.csv``, the voiced fraction, the jumps (from -> to, plateau over F1) and the
 broken limits. ``--override`` takes YAML merged onto the interactive variant, e.g.
 
-    python perf/simulator_interactive_glides.py --override '{folds: {h0_mm: 1.0}}'
-    python perf/simulator_interactive_glides.py --source twomass --only fast-rise-i,oe_sub_rise
+    python studies/simulator_interactive_glides.py --override '{folds: {h0_mm: 1.0}}'
+    python studies/simulator_interactive_glides.py --source twomass --only fast-rise-i,oe_sub_rise
 
 ``--source twomass`` uses the twomass variant with its own f̃0 calibration (``--override``
 then merges onto ``simulator.variants.twomass``; ``simulator.two_mass`` is overridden with

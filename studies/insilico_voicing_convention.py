@@ -5,11 +5,11 @@ clean recorded signal's 10 ms level lies within Praat's silence threshold (the p
 0.03, −30.5 dB) of the glide's loudest 10 ms. Beside it every row of ``truth.csv`` carries
 the folds' half peak-to-peak opening, so the earlier convention (voiced above an amplitude
 of 0.02 mm) and any other can be judged on the same run. For one gain's cohort this prints
-the accuracy figures of ``perf/insilico_accuracy.py`` under the level criterion and under
+the accuracy figures of ``studies/insilico_accuracy.py`` under the level criterion and under
 each amplitude given::
 
     snakemake --cores 2 insilico
-    python perf/insilico_voicing_convention.py [--gain 0] [--amplitudes 0.02 0.005 0.0005]
+    python studies/insilico_voicing_convention.py [--gain 0] [--amplitudes 0.02 0.005 0.0005]
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ simulator's own f0 (``truth.csv``) and of Praat's f0, how much later Praat's end
 recording's level at each end (10 ms RMS, dB re the glide's loudest 10 ms), and the two
 DRs. Run the in-silico experiment first (``snakemake --cores 2 insilico``), then::
 
-    python perf/insilico_fading_ends.py [--results results] [--gain 0]
+    python studies/insilico_fading_ends.py [--results results] [--gain 0]
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ without feedback, φ_u, φ_d, the falling glide's release and the failed checks;
 line is ``all_pass=<passing runs>/<runs>``. Each run takes a few seconds (calibration
 and six 2 s glides); ``--jobs`` runs them in parallel.
 
-    python perf/simulator_robustness.py [--jobs 2] [--config config/config.yaml]
+    python studies/simulator_robustness.py [--jobs 2] [--config config/config.yaml]
 """
 
 from __future__ import annotations

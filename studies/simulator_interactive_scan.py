@@ -8,7 +8,7 @@ the Bernoulli limit and the RMS counter pressure over p_sub. "none" means the op
 amplitude is below 0.005 mm (the folds are at rest). The table of docs/simulator-physics.md
 comes from this script; it searched for self-oscillation and overlap only, never for a jump.
 
-    python perf/simulator_interactive_scan.py
+    python studies/simulator_interactive_scan.py
 """
 
 from __future__ import annotations

@@ -8,8 +8,8 @@ the DR kernels run as Python and their mutants are reached, and prints per refer
 number of mutants, killed and surviving, and the kill rate, as ``name=value`` lines; the
 surviving mutants' names go to ``mutants/survivors.txt`` (see them with ``mutmut show NAME``)::
 
-    python perf/mutation_score.py            # about 15-20 min on one core of the shared machine
-    python perf/mutation_score.py --report   # only read the results of the last run
+    python studies/mutation_score.py            # about 15-20 min on one core of the shared machine
+    python studies/mutation_score.py --report   # only read the results of the last run
 
 The referees: ``dr.py`` whole (the Duration Ratio and fullness), ``glide_fullness`` of
 ``analysis/glides.py`` (the rest of that module is the analysis, tested with recordings), and the

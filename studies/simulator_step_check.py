@@ -7,7 +7,7 @@ of the check, the 50 ms window with the largest median ``|f0_dt − f0_dt/2|`` (
 two tracks' medians there, its voiced frames), and the frames voiced in one run only
 (their times and which run voices them)::
 
-    python perf/simulator_step_check.py --source interactive --only fast-fall-i,slow-rise-a
+    python studies/simulator_step_check.py --source interactive --only fast-fall-i,slow-rise-a
 """
 
 from __future__ import annotations

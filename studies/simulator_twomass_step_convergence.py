@@ -9,7 +9,7 @@ physics.csv's step check, ``step_jump_diff_hz`` and ``step_f0_diff_hz``), the sa
 against the run at that dt from the initial state times 1 + simulator.physics.perturbation
 (the chaos check), and the CPU time of the run. ``name=value`` lines after each line.
 
-    python perf/simulator_twomass_step_convergence.py [--only oe_rise,oe_slow_fall] [--dts 20,10,5]
+    python studies/simulator_twomass_step_convergence.py [--only oe_rise,oe_slow_fall] [--dts 20,10,5]
 """
 
 from __future__ import annotations

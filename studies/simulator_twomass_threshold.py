@@ -8,7 +8,7 @@ first with p_c = 0 (the tract only listens), then with the [i] tract's pressure 
 Titze's female figure 0.14 + 0.06 (F0/190)² kPa and the ratio beside them. One line per f̃0
 and ``name=value`` lines at the end.
 
-    python perf/simulator_twomass_threshold.py [--points 20]
+    python studies/simulator_twomass_threshold.py [--points 20]
 """
 
 from __future__ import annotations

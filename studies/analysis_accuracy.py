@@ -2,7 +2,7 @@
 
 Run the workflow first (``snakemake --cores 2 stage_analysis``), then::
 
-    python perf/analysis_accuracy.py [--results results]
+    python studies/analysis_accuracy.py [--results results]
 
 Prints, against each virtual subject's ``truth.csv``: the median (and 95th percentile)
 relative f0 error on frames voiced in both, per profile; the share of full glides whose

@@ -12,7 +12,7 @@ This script computes them with the functions the workflow's rules call
 with an error naming every figure that no longer rounds to the README's (tolerance: half a
 unit of the README's last digit), so that a change that moves them shows::
 
-    python perf/readme_claims.py [--out /tmp/modallock_claims]
+    python studies/readme_claims.py [--out /tmp/modallock_claims]
 
 About 2 min of CPU (the calibration, oe_rise with its chaos and step runs, 160 population glides).
 """

@@ -2,7 +2,7 @@
 
 Run::
 
-    python perf/compare_results.py OLD_PROJECT NEW_PROJECT
+    python tools/compare_results.py OLD_PROJECT NEW_PROJECT
 
 Hashes (SHA-256) every file under each project's ``results/`` and prints ``name=value``
 lines: the files in both, how many are identical, and each file that differs or is in

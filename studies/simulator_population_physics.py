@@ -5,7 +5,7 @@ Runs the experiment's eight glides of the first ``--draws`` draws of
 p_sub) through :func:`modallock.simulator.stage.simulate_checked` and prints one line per
 glide with the broken limits, then how many glides pass.
 
-    python perf/simulator_population_physics.py --draws 5
+    python studies/simulator_population_physics.py --draws 5
 """
 
 from __future__ import annotations

@@ -2,13 +2,13 @@
 
 Run the in-silico experiment first (``snakemake --cores 2 insilico``), then::
 
-    python perf/insilico_accuracy.py [--results results] [--gain 0]
+    python studies/insilico_accuracy.py [--results results] [--gain 0]
 
 Prints, for each gain's cohort (or the one given), against each singer's ``truth.csv``
 (the simulator's own cycle-by-cycle f0): the median and 95th percentile relative f0 error
 of Praat's f0 on frames voiced in both; the share of full glides whose DR from the
 extracted f0 is within 0.02 of the DR of the simulator's f0; as
-``perf/analysis_accuracy.py`` does for the synthetic cohort (the same functions). Also the
+``studies/analysis_accuracy.py`` does for the synthetic cohort (the same functions). Also the
 voicing of the simulator itself: the share of the intended (voiced) frames on which the
 folds oscillate (all, and per vowel), the median of its f0 over the intention per vowel,
 the share of frames with the correction at its bound, the unstable trials, and per vowel

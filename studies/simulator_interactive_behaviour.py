@@ -1,13 +1,13 @@
 """What the interactive variant does on its glides: where it voices, f0 against f̃0 and F1,
 its jumps, and the DR of the experiment's glides (no physics checks: see
-perf/simulator_interactive_glides.py for those).
+studies/simulator_interactive_glides.py for those).
 
 For every glide of the interactive variant (the 8 [ø:] glides, the experiment's 8 over
 [i] and [ɑ]) it prints the voiced fraction of the frames, the f̃0 range over which the
 output is voiced, the median f0/f̃0 and f0/F1 of the voiced frames, the jumps of
 ``jumps.csv`` and, for the experiment's glides, DR as the analysis computes it.
 
-    python perf/simulator_interactive_behaviour.py
+    python studies/simulator_interactive_behaviour.py
 """
 
 from __future__ import annotations

@@ -12,7 +12,7 @@ pressure gives an oscillation.
 With ``--no-feedback`` the tract only listens (p_c = 0 in the source): the difference is
 the help the tract's load gives the folds.
 
-    python perf/simulator_phonation_threshold.py [--source interactive] [--no-feedback]
+    python studies/simulator_phonation_threshold.py [--source interactive] [--no-feedback]
 """
 
 from __future__ import annotations
