@@ -87,9 +87,9 @@ session:
 recordings:
   # The recordings contract (README): recordings/{subject}/session.wav + trials.csv.
   dir: recordings
-  # Channel analysed in a multichannel WAV (0-based).
+  # Channel analysed in a multichannel WAV (0-based; project choice).
   channel: 0
-  # Lowest sample rate accepted for a recording.
+  # Lowest sample rate accepted for a recording (Hz; project choice).
   min_sample_rate_hz: 16000
   # Alignment (docs/recordings.md, "Alignment"; project choices, the paper's onsets came
   # from its own session timing): true = trials.csv is a copy of the session schedule
@@ -213,11 +213,11 @@ synthetic:
     vibrato_hz: [4.5, 6.5]
     vibrato_cents: [5.0, 15.0]
     # The singer's range (Hz): f0 stays inside it, approached smoothly (tanh) over the
-    # last range_knee_cents. It keeps passing glides inside the paper's pitch-analysis
-    # range 200-400 Hz: near its floor Praat's cc pitch misreads an [ɑ] (F1 ~ 850 Hz
-    # dominating) below ~206 Hz as 5/4 f0, and reports nothing above the ceiling
-    # (measured on this synthesiser), so the virtual singers' lowest note is a little
-    # sharp of the guide's 200 Hz (the overshoot at the ends is absorbed here).
+    # last range_knee_cents. Project choice: it keeps passing glides inside the paper's
+    # pitch-analysis range 200-400 Hz ("Data analysis"), where Praat's cc pitch can read
+    # them, so the virtual singers' lowest note is a little sharp of the guide's 200 Hz
+    # (the overshoot at the ends is absorbed here; notes:
+    # docs/config-notes.md#synthetic.voice.range_limit_hz).
     range_limit_hz: [207.0, 400.0]
     range_knee_cents: 30.0
     # Frame-to-frame pitch jitter (cents SD on the control grid).
@@ -233,10 +233,9 @@ synthetic:
     # whose latent pitch crosses F~ (so [ɑ], F1 > 600 Hz, is never perturbed).
     probability: 0.8
     # Jump size (Hz): mean, SD, min, max (the paper's numerical experiment: 100 Hz;
-    # the subjects' compensation makes the observed jumps smaller). With the drift and
-    # warp above, these defaults give the cohort's true f0 the statistics of the
-    # paper's Table 1 (perf/synthetic_speed.py: [ɑ] 0.338 +- 0.092, [i] 0.322 +-
-    # 0.107, mixed-model vowel effect -0.016; paper 0.337, 0.320, -0.017).
+    # the subjects' compensation makes the observed jumps smaller). Project choice,
+    # set with the drift and warp above so that the cohort's true f0 has the DR
+    # statistics of the paper's Table 1 (notes: docs/config-notes.md#synthetic.locking.size_hz).
     size_hz: [15.0, 6.0, 5.0, 35.0]
     position_sd_cents: 40.0
     jump_s: [0.03, 0.07]
@@ -422,9 +421,8 @@ formants:
   max_hz: 4000.0
   # A harmonic is used where it stands floor_margin_db above both half-integer
   # neighbours; a frame where at least min_harmonics are. Noise adds its power to a
-  # harmonic's: 10 log10(1 + 10^(-m/10)) dB, 0.41 dB at a 10 dB margin, 0.04 dB at 20 dB;
-  # on [i], where F1 is seen through the first harmonic's level against the others',
-  # that bias raised the pooled F1 by up to 0.9 % at 10 dB (docs/formants.md).
+  # harmonic's: 10 log10(1 + 10^(-m/10)) dB, 0.41 dB at a 10 dB margin, 0.04 dB at 20 dB
+  # (project choice: 20 dB; notes: docs/config-notes.md#formants.floor_margin_db).
   floor_margin_db: 20.0
   min_harmonics: 3
   # Fewer usable frames than this in a glide: no estimate, with the reason (also the
@@ -434,9 +432,9 @@ formants:
   max_clipped_fraction: 0.001
   # Envelope fit (least squares in dB): three resonances F1-F3 (all-pole, Fant 1960), a
   # source spectrum smooth in the harmonic number (polynomial of this degree in log k),
-  # a frame level and the higher formants' skirt. Degree 4: on the synthetic cohort's
-  # Rosenberg pulses degree 1-3 leaves a misfit of H1-H2 that biases F1 of [i] by
-  # +2.7 to +7.5 %; 4-6 agree within 0.4 % (docs/formants.md).
+  # a frame level and the higher formants' skirt. Project choice: the lowest degree at
+  # which F1 of [i] on the synthetic cohort's Rosenberg pulses agrees with the higher
+  # degrees' (notes: docs/config-notes.md#formants.source_degree).
   source_degree: 4
   # Starting formants per vowel: the female means of Peterson & Barney (1952), J. Acoust.
   # Soc. Am. 24, 175-184, Table II, as stimuli.cue.vowel_synthesis; default: a uniform
@@ -450,10 +448,8 @@ formants:
   # The pooled fit also starts from n_f1_starts log-spaced F1 values in f1_search_hz (a
   # coarse profile): from the best profile point of each of the n_pooled_starts F1 values
   # of lowest cost, and keeps the lowest cost; "prior" for a vowel with a prior of its own,
-  # "searched" for one whose F2 is searched too (project choice, measured: with 2 starts a
-  # back vowel of VocalTractLab, [u], ended in a basin at 812 Hz, with 3 at 203 Hz, of
-  # lower cost; a third start costs ~0.5 s per subject and changed no F1 of the cohort's
-  # [ɑ] and [i]; docs/formants.md).
+  # "searched" for one whose F2 is searched too (project choice: a vowel whose F2 is
+  # searched has more basins of low cost; notes: docs/config-notes.md#formants.n_pooled_starts).
   f1_search_hz: [200.0, 1100.0]
   n_f1_starts: 12
   n_pooled_starts: {prior: 2, searched: 3}
@@ -484,17 +480,17 @@ formants:
     maximum_formant_hz: 5500.0
     window_length_s: 0.025
     pre_emphasis_from_hz: 50.0
+  # Per-subject figure (results/figures/formants/{subject}.png): at most max_points of a
+  # vowel's harmonics drawn (every n-th), at this resolution.
+  figure:
+    max_points: 4000
+    dpi: 90
   # What f0 does at F1 (results/formants/glides.csv; src/modallock/formants/locking.py):
   # lock = the longest stay of f0 within lock_tolerance of F1 (the paper's f0 ≈ F1; the
   # reference crosses a ±3 % band in 0.13 s on a fast glide, 0.26 s on a slow one), bridging
   # unvoiced gaps up to max_gap_s (as analysis.dr.treatment.max_gap_s); jump = the largest f0 change
   # over jump_window_s within jump_band of F1 (the synthetic cohort's jumps last 30-70
   # ms, synthetic.locking.jump_s).
-  # Per-subject figure (results/figures/formants/{subject}.png): at most max_points of a
-  # vowel's harmonics drawn (every n-th), at this resolution.
-  figure:
-    max_points: 4000
-    dpi: 90
   locking:
     lock_tolerance: 0.03
     jump_band: 0.10
@@ -525,8 +521,8 @@ stats:
     power_alpha: 0.05
     power_target: 0.8
   lme:
-    # statsmodels MixedLM optimisers tried in order (project choice). Not lbfgs: on DR
-    # data it stops at a collapsed fit (subject variance 0) and reports convergence.
+    # statsmodels MixedLM optimisers tried in order (project choice: each fit is checked
+    # against the profiled likelihood below; notes: docs/config-notes.md#stats.lme.optimizers).
     optimizers: [bfgs, powell, nm]
     # A fit is accepted only if its log-likelihood is within this of the maximum of the
     # profiled log-likelihood over the variance ratio (project choice).
@@ -555,8 +551,8 @@ montecarlo:
   gamma: 1.148698354997035
   # Range of the underlying log-linear glide f_tilde (Hz). Project choice: it must
   # start below f_A - jump (229.7 Hz - the largest jump of the sweep) so that every
-  # jump starts inside the glide; the paper's values need this (a glide clipped to
-  # 200-400 Hz gives E[DR] = 0.368 at mu = 250 Hz instead of 0.354).
+  # jump starts inside the glide, as the paper's E[DR] values need (notes:
+  # docs/config-notes.md#montecarlo.glide_hz).
   glide_hz: [25.0, 1600.0]
   # The figure: E[DR] and SD[DR] over a range of mu and jump sizes (project choice).
   sweep:
@@ -591,8 +587,9 @@ simulator:
   # Pre-roll simulated before every glide and not written out (project choice, so that
   # every glide starts from a settled oscillation): constant P for settle_s (s) at the
   # glide's first f̃0 -- or, for a glide with settle_from_hz, at that f̃0 followed by a
-  # linear ramp of f̃0 to the glide's first one over settle_ramp_s (s). From rest the
-  # oscillation and the β controller settle in about 0.2 s at f̃0 >= 300 Hz.
+  # linear ramp of f̃0 to the glide's first one over settle_ramp_s (s). 0.3 s exceeds the
+  # settling time of the oscillation and the β controller from rest (notes:
+  # docs/config-notes.md#simulator.settle_s).
   settle_s: 0.3
   settle_ramp_s: 0.3
   folds:
@@ -605,7 +602,7 @@ simulator:
     scale_alpha: 2.3
     # RECONSTRUCTION: split of the mass into m_j1 (x = L), m_j2 (x = 0), m_j3 (x = L/2)
     # and of the springs into k_j1, k_j2; symmetric, so that the translational mode is
-    # at sqrt(Σk/Σm)/2π = 184.5 Hz (female, P = 1) next to the paper's nominal 187 Hz.
+    # at sqrt(Σk/Σm)/2π = 183.5 Hz (female, P = 1) next to the paper's nominal 187 Hz.
     mass_fractions: [0.3, 0.3, 0.4]
     spring_fractions: [0.5, 0.5]
     # RECONSTRUCTION (mm): fold thickness L; spring offset l from L/2 (springs at
@@ -615,36 +612,36 @@ simulator:
     # volume flow h·H1·v_o entering the tract (tract.inlet_volume_flow_matched), H1 sets
     # only the counter-pressure moment H1(H0 − H1/2)h/(4L) (the flow through the glottis
     # is unchanged when C_g ∝ H1, as Hagen–Poiseuille gives): 0.43 mm with H0 = 12 mm is
-    # where the [ø:] stand-in glides lock at F1 and are released (with 1.4 times this
-    # moment f0 stayed locked at F1 to the end of the falling glide; with 0.43 times it,
-    # the feasibility study's H0 = 6 mm, there was frequency pulling but no jump).
-    # 0.42–0.44 mm all meet every acceptance check (studies/simulator_robustness.py).
+    # where the [ø:] stand-in glides lock at F1 and are released (notes:
+    # docs/config-notes.md#simulator.folds.h1_mm).
     length_mm: 5.0
     spring_offset_mm: 2.0
     width_mm: 12.0
     h0_mm: 12.0
     h1_mm: 0.43
     # RECONSTRUCTION: g, the opening at the superior end at rest (mm); 0.4 mm keeps the
-    # oscillation self-sustained from rest at every P of the glides (0.2 mm: it dies
-    # out at low f0 with feedback).
+    # oscillation self-sustained from rest at every P of the glides (notes:
+    # docs/config-notes.md#simulator.folds.rest_opening_mm).
     rest_opening_mm: 0.4
     # RECONSTRUCTION: Hertz impact coefficient k_H (N/m^1.5). Soft (the collision force
-    # at 0.1 mm overlap is ~1 mN, a few % of the spring forces), because stiffer contact
-    # raised f̃0(P = 1) far above the nominal 187 Hz (3e+5 gave 316 Hz).
+    # at 0.1 mm overlap is ~1 mN, a few % of the spring forces), so that contact does not
+    # raise f̃0(P = 1) far above the paper's nominal 187 Hz ("Model parameters"; notes:
+    # docs/config-notes.md#simulator.folds.hertz_n_m1_5).
     hertz_n_m1_5: 1.0e+3
   flow:
-    # RECONSTRUCTION: subglottal pressure (Pa). 610 Pa is within speech values (0.4–1 kPa);
-    # 400 Pa gave only frequency pulling, 800 Pa and above locked f0 at F1 over the whole
-    # glide; 600–620 Pa all meet every acceptance check.
+    # RECONSTRUCTION: subglottal pressure (Pa). 610 Pa is within speech values (0.4–1 kPa)
+    # and where the [ø:] stand-in glides lock at F1 and are released (notes:
+    # docs/config-notes.md#simulator.flow.subglottal_pressure_pa).
     subglottal_pressure_pa: 610.0
     # RECONSTRUCTION: C_iner (kg/m⁴). With the volume flow Q = h H1 v_o, Eq. (Vout) reads
     # C_iner Q̇ = p_sub − C_g Q/(h H1 ΔW1³): C_iner is the inertance of the flow. 1200 kg/m⁴
     # makes the flow time constant comparable to a period at the typical opening, which
-    # is what transfers energy to the folds (with 300 kg/m⁴ the oscillation did not start).
+    # is what transfers energy to the folds (notes:
+    # docs/config-notes.md#simulator.flow.inertia_coefficient_kg_m4).
     inertia_coefficient_kg_m4: 1200.0
     # RECONSTRUCTION: C_g (Pa·m²·s). Hagen–Poiseuille gives 12 μ L H1 = 4.6e-10 for
-    # μ = 1.8e-5 Pa·s, L = 5 mm, H1 = 0.43 mm; rounded down to 4.2e-10 (peak glottal flows
-    # of 340–600 cm³/s along the 2 s [ø:] glides, up to ~1250 cm³/s in the slow ones).
+    # μ = 1.8e-5 Pa·s, L = 5 mm, H1 = 0.43 mm; rounded down to 4.2e-10 (notes:
+    # docs/config-notes.md#simulator.flow.loss_coefficient_pa_m2_s).
     loss_coefficient_pa_m2_s: 4.2e-10
     # Used by the interactive source only (see variants.interactive).
     viscosity_pa_s: 1.85e-5
@@ -654,9 +651,8 @@ simulator:
     # 0.09 gives the [ø:] stand-in an F1 bandwidth of 59 Hz, within the closed-glottis F1
     # bandwidths measured by Fujimura & Lindqvist (1971, JASA 49:541), typically 35 Hz
     # (semi-open) to 70 Hz (close vowels) -- the right reference, since the glottis of
-    # Eq. (Vout) is a flow source that adds no loss to the tract. 0.085–0.095 all meet
-    # every acceptance check (0.11 too, with a 113 Hz rising jump); 0.07 keeps f0 locked at
-    # F1 to the end of the falling glide (θ = 1 would be a matched, fully absorbing end).
+    # Eq. (Vout) is a flow source that adds no loss to the tract. θ = 1 would be a matched,
+    # fully absorbing end (notes: docs/config-notes.md#simulator.tract.lip_resistance_theta).
     lip_resistance_theta: 0.09
     # Glottal boundary condition Ψ_s(0) = −κ v_o. true: κ = h·H1/A(0), the volume flow
     # h·H1·v_o enters the tract (the paper's Ψ_s(0) = −v_o when A(0) = h·H1); false: κ = 1
@@ -687,18 +683,19 @@ simulator:
     # Target amplitude a* of the opening ΔW1 (mm; RECONSTRUCTION, a female glottal
     # half-opening of 0.28 mm with closure of ~0.1 mm per cycle). After the falling
     # glide's release the folds oscillate at about 0.15 mm even with β at beta_min (a
-    # branch without closure), so a* sets the margin of the sustain check (0.5 a*): with
-    # the other values as configured 0.30 gives 0.499 a* (fails), 0.28 gives 0.52 a*;
-    # 0.275–0.285 all meet every acceptance check.
+    # branch without closure), so a* sets the margin of the sustain check (0.5 a*; notes:
+    # docs/config-notes.md#simulator.damping_controller.target_amplitude_mm).
     target_amplitude_mm: 0.28
+    # β at the start of a run (kg/s; project choice).
     beta_initial_kg_s: 0.01
-    # β_s, the least change of β per unit relative amplitude error (kg/s); 0.003 is 3 % of
-    # the critical damping 2·sqrt(k·m) of a fold mode (0.01 made β flip between its clip
-    # values every window, modulating the oscillation; 0.0027–0.0033 all meet every
-    # acceptance check). Gains k_P, k_I dimensionless.
+    # β_s, the least change of β per unit relative amplitude error (kg/s); RECONSTRUCTION:
+    # 0.003 is 3 % of the critical damping 2·sqrt(k·m) of a fold mode (notes:
+    # docs/config-notes.md#simulator.damping_controller.beta_scale_kg_s). Gains k_P, k_I
+    # dimensionless (project choice, as the proportional term above).
     beta_scale_kg_s: 0.003
     proportional_gain: 2.0
     integral_gain: 1.0
+    # The 5 ms envelope (s, project choice, above) and the paper's 100 ms update (s).
     envelope_s: 0.005
     update_s: 0.1
     # β is kept positive (the paper: β > 0) and below a value far above any needed.
@@ -710,7 +707,8 @@ simulator:
     opening_limit_mm: 10.0
     pressure_limit_pa: 1.0e+5
   initial:
-    # Initial outward displacement of the superior ends (mm), to start the oscillation.
+    # Initial outward displacement of the superior ends (mm; project choice), to start the
+    # oscillation.
     displacement_mm: 0.1
   calibration:
     # f̃0(P) measured with p_c = 0 (project choice: f̃0 ∝ √P does not hold at low P, and
@@ -757,10 +755,9 @@ simulator:
     oe_fall: {vowel: oe, f_start_hz: 810.0, f_end_hz: 350.0, duration_s: 2.0, feedback: true}
     oe_rise_nofb: {vowel: oe, f_start_hz: 350.0, f_end_hz: 810.0, duration_s: 2.0, feedback: false}
     oe_fall_nofb: {vowel: oe, f_start_hz: 810.0, f_end_hz: 350.0, duration_s: 2.0, feedback: false}
-    # oe_sub_rise settles at 300 Hz and ramps down to 187 Hz before it starts: from rest
-    # with feedback at 187 Hz the coupled model does not start (the oscillation decays to
-    # ~0.01 mm, regrows after ~0.5 s at f0 ≈ 137 Hz, and the inferior ends drift until
-    # the run fails after ~1 s at that P); from 300 Hz it settles within 0.3 s.
+    # oe_sub_rise settles at 300 Hz and ramps down to 187 Hz before it starts (project
+    # choice: from rest with feedback at 187 Hz the coupled model does not start; notes:
+    # docs/config-notes.md#simulator.glides.oe_sub_rise).
     oe_sub_rise: {vowel: oe, f_start_hz: 187.0, f_end_hz: 390.0, duration_s: 2.0, feedback: true,
                   settle_from_hz: 300.0}
     oe_sub_fall: {vowel: oe, f_start_hz: 390.0, f_end_hz: 187.0, duration_s: 2.0, feedback: true}
@@ -769,14 +766,16 @@ simulator:
   # Predicted trajectories: the experiment's glides (config stimuli.glide) over these
   # vowels, with feedback, one job per vowel.
   predicted_vowels: [i, a]
-  # Figures: spectrogram window (s), upper frequency (Hz), dynamic range (dB).
+  # Figures: spectrogram window (s), upper frequency (Hz), dynamic range (dB; project
+  # choices).
   spectrogram:
     window_s: 0.03
     max_hz: 2500.0
     dynamic_range_db: 60.0
   # Peak of the normalised lip-pressure WAV, full scale = 1 (project choice).
   wav_peak: 0.9
-  # Physics diagnostics of every simulated glide (simulator/diagnostics.py, physics.csv).
+  # Physics diagnostics of every simulated glide (simulator/diagnostics.py, physics.csv;
+  # project choices, docs/simulator-physics.md, "The diagnostics").
   physics:
     # Power and counter-pressure RMS over consecutive windows of this length (s; 50 ms).
     window_s: 0.05
@@ -784,17 +783,17 @@ simulator:
     closed_below_mm: 1.0e-6
     # Chaos check: the glide again from the initial state times (1 + perturbation).
     perturbation: 1.0e-9
-    # The limits a physically valid glide meets (project limits of the physics review):
-    # power ratio p_c·U / p_sub·U (largest 50 ms window) ≤ 1.05; 50 ms RMS of p_c ≤ p_sub;
-    # exit velocity ≤ 1.1 × sqrt(2 p_sub/ρ); fold overlap ≤ 0.1 mm; damping ratio ≤ 0.2
-    # (where the damping law does not set it: docs/simulator-physics.md); f0 moved by
-    # ≤ 1 Hz by the perturbation; jump figures moved by ≤ 5 Hz at dt/2.
-    # Project limits added with the frame-by-frame checks (chosen before they were measured
-    # on any glide): β at a clip value of its controller on at most 1 % of the steps (20 ms
-    # of a 2 s glide, under one 50 ms window); no frame voiced in one run only after the
-    # 1e-9 perturbation (a stable run cannot amplify it into a voicing decision); at dt/2
-    # the f0 track's 50 ms median moved by ≤ 5 Hz (as the jump figures) and at most 5 % of
-    # the voiced frames voiced in one run only (onsets and offsets may move by a frame).
+    # The limits a physically valid glide meets (project limits; docs/simulator-physics.md,
+    # "The diagnostics"): power ratio p_c·U / p_sub·U (largest 50 ms window) ≤ 1.05; 50 ms
+    # RMS of p_c ≤ p_sub; exit velocity ≤ 1.1 × sqrt(2 p_sub/ρ); fold overlap ≤ 0.1 mm;
+    # damping ratio ≤ 0.2 (where the damping law does not set it); f0 moved by ≤ 1 Hz by
+    # the perturbation; jump figures moved by ≤ 5 Hz at dt/2. Frame by frame (project
+    # limits; notes: docs/config-notes.md#simulator.physics.limits): β at a clip value of
+    # its controller on at most 1 % of the steps (20 ms of a 2 s glide, under one 50 ms
+    # window); no frame voiced in one run only after the 1e-9 perturbation (a stable run
+    # cannot amplify it into a voicing decision); at dt/2 the f0 track's 50 ms median moved
+    # by ≤ 5 Hz (as the jump figures) and at most 5 % of the voiced frames voiced in one run
+    # only (onsets and offsets may move by a frame).
     limits:
       power_ratio_max: 1.05
       pc_rms_over_psub_max: 1.0
@@ -844,9 +843,7 @@ simulator:
     contact_stiffness_ratio: [3.0, 3.0]
     contact_cubic_per_cm2: [500.0, 500.0]
     # Rest area A0 of each section (cm²) at 14 mm: IF 1972's 0.05 (0.0357 cm² at 10 mm,
-    # a rest gap of 0.36 mm). Kept after the overlap finding: 0.020 and 0.010 cm² at 10 mm
-    # (the reference prototype's) leave the [i]/[ɑ] overlap at 0.31/0.22 mm (1000 Pa), so
-    # the rest area is not its cause (docs/simulator-physics.md, "The overlap and the rest area").
+    # a rest gap of 0.36 mm; notes: docs/config-notes.md#simulator.two_mass.rest_area_cm2).
     rest_area_cm2: 0.05
     # Entrance (vena contracta) loss coefficient at the lower section (IF 1972: 0.37); the
     # jet separates at the narrowest section with no pressure recovery.
@@ -854,13 +851,15 @@ simulator:
     # Integration rule of the glottal flow d(IU)/dt (numerics, not a model value):
     # "trapezoidal" (second order; the RK4 stages see the momentum integrated to their own
     # time and p_c extrapolated linearly over the step) or "backward_euler" (first order, the
-    # interactive source's rule; the whole step's value at every stage, p_c held).
-    # Measured in docs/simulator-physics.md (studies/simulator_twomass_step_convergence.py).
+    # interactive source's rule; the whole step's value at every stage, p_c held). Project
+    # choice; the two rules are compared in docs/simulator-physics.md, "The flow step: backward
+    # Euler or trapezoidal" (studies/simulator_twomass_step_convergence.py).
     flow_step: trapezoidal
   # Damping law of the interactive source (simulator/sources/interactive.py): "damping_ratio"
   # sets β every update_s from P so that the folds' larger modal damping ratio is
   # damping_ratio (the paper's 100 ms update, from P only, never from the amplitude);
-  # "constant" keeps β = beta_kg_s. Unused by the paper's variant (damping_controller).
+  # "constant" keeps β = beta_kg_s. Unused by the paper's variant (damping_controller);
+  # variants.interactive.damping, with its source, replaces all four values.
   damping: {mode: damping_ratio, damping_ratio: 0.02, update_s: 0.1, beta_kg_s: 0.005}
   variants:
     # The energy-consistent interactive source. Every value that differs from the paper
@@ -879,14 +878,11 @@ simulator:
         # pressure recovery (Titze 2008, JASA 123:2733, takes k_t ≈ 1–1.37).
         kinetic_coefficient: 1.37
       folds:
-        # RECONSTRUCTION, chosen so that the model self-oscillates at all (a scan of
-        # H0 ∈ {1, 2, 3, 6} mm, ζ ∈ {0.02, 0.05, 0.1}, k_H ∈ {1e3, 3e4, 1e6}:
-        # studies/simulator_interactive_scan.py): a glottis of 1.2 mm at the trachea end
-        # (6 mm: no oscillation at any ζ >= 0.02), i.e. a mildly convergent channel; the Hertz
-        # coefficient 1e6 N/m^1.5 keeps the fold overlap near 0.1 mm (1e3: 0.65 mm). H0 = 1.2
-        # mm was found with the wall loss at ζ = 0.03 (with the velocity counted against the
-        # instantaneous drive: 15 of 16 glides within every limit; 1.0 mm: 13, 1.1: 14, 1.3:
-        # 11, 1.4: 12; studies/simulator_interactive_glides.py) and kept at ζ = 0.1.
+        # RECONSTRUCTION, chosen so that the model self-oscillates at all: H0, the glottis at
+        # the trachea end (mm; 1.2 mm, a mildly convergent channel; notes:
+        # docs/config-notes.md#simulator.variants.interactive.folds.h0_mm), and the Hertz
+        # coefficient k_H (N/m^1.5; 1e6 keeps the fold overlap near 0.1 mm; notes:
+        # docs/config-notes.md#simulator.variants.interactive.folds.hertz_n_m1_5).
         h0_mm: 1.2
         hertz_n_m1_5: 1.0e+6
       tract:
@@ -905,21 +901,17 @@ simulator:
           oe: {file: maeda_oe.csv, length_scale: 0.80726, area_scale: 1.0, standin_for: "[ø:] of the paper (F1 = 647 Hz)"}
       # Damping ratio 0.1, constant along the glide (β set every 100 ms from P): the lower of
       # Ishizaka & Flanagan's (1972, BSTJ 51:1233) open-phase fold damping ratios (0.1 and
-      # 0.6), within the limit 0.2. Taken from the literature, not from what the glides do:
-      # at 0.1 every glide meets every physics limit, and the folds oscillate only on parts
-      # of the [i] and rising [ɑ] glides, never on [ø:] (docs/simulator-physics.md). At the
-      # lower values a scan found (0.03 with H0 1.2 mm, chosen so that the folds oscillate
-      # more) the exit velocity reaches 1.14–1.87 sqrt(2 p_sub/ρ) on every glide that closes
-      # (studies/simulator_interactive_glides.py --override '{damping: {damping_ratio: 0.03}}').
+      # 0.6), within the limit 0.2. Taken from the literature, not from what the glides do
+      # (notes: docs/config-notes.md#simulator.variants.interactive.damping).
       damping: {mode: damping_ratio, damping_ratio: 0.1, update_s: 0.1, beta_kg_s: 0.005}
     # Ishizaka & Flanagan's two-mass folds with flow separation (simulator.two_mass), the
     # interactive source's momentum flow and its tract (yielding walls, measured areas).
     # Nothing here was chosen from what the glides do.
     twomass:
       flow:
-        # 1000 Pa: the upper end of 0.5–1 kPa of speech (Titze 1994, ch. 3), the pressure of
-        # the reference prototype's [ø:] glides (a threshold figure, not a tuning); the
-        # viscosity of air at 37 °C as the interactive variant.
+        # Subglottal pressure (Pa): 1000 Pa, the upper end of 0.5–1 kPa of speech (Titze 1994,
+        # ch. 3); the viscosity of air at 37 °C (Pa·s) as the interactive variant (notes:
+        # docs/config-notes.md#simulator.variants.twomass.flow.subglottal_pressure_pa).
         subglottal_pressure_pa: 1000.0
         viscosity_pa_s: 1.85e-5
       tract:
@@ -986,8 +978,7 @@ simulator:
     # simulator.jumps' 40 Hz within 30 ms finds none of them. A 0.15 s window spans them;
     # with it the least change is raised to 60 Hz, over three times what the command itself
     # moves in the window (18 Hz at 120 Hz/s), so that following a fast command is not a
-    # jump (40 Hz within 0.15 s counts shape "a"'s 27 Hz step near 2 f0 = F1 as one; 60 Hz
-    # within 0.2 s gives the same jumps; measured in docs/simulator-peer.md).
+    # jump (notes: docs/config-notes.md#simulator.vtl.jumps).
     jumps:
       jump_min_hz: 60.0
       jump_window_s: 0.15
@@ -1012,8 +1003,9 @@ report:
   phi_bound_glides: [oe_slow_rise, oe_slow_fall]
   # Agreement with the paper (docs/report.md, "Agreement with the paper: the rule"): a
   # project number is within the paper's sampling error when |z| <= z_within, z = (project
-  # - paper) / SE with SE the paper's standard error incl. its rounding. 2: about the
-  # two-sided 95 % interval of a normal error (1.96); fixed before the rows were looked at.
+  # - paper) / SE with SE the paper's standard error incl. its rounding. Project choice,
+  # 2: about the two-sided 95 % interval of a normal error (1.96; notes:
+  # docs/config-notes.md#report.agreement.z_within).
   agreement:
     z_within: 2.0
   # Decimals of the report's HTML tables per kind of quantity (src/modallock/report/tables.py
@@ -1045,7 +1037,8 @@ insilico:
   # Auditory feedback latency τ (s): pitch-shift reflex latencies of 0.1-0.2 s (Burnett,
   # Freedland, Larson & Hain 1998, JASA 103:3153); a whole number of control intervals.
   delay_s: 0.12
-  # Integral feedback gains g (1/s) studied; 0 is feed-forward only (the simulator's glide).
+  # Integral feedback gains g (1/s) studied (project choice); 0 is feed-forward only (the
+  # simulator's glide).
   gains: [0, 2, 5, 10, 20]
   # Control interval Δ (s; project choice): the correction is updated and held every 5 ms,
   # the analysis' frame step, the paper variant's damping-controller envelope window, and
@@ -1071,9 +1064,10 @@ insilico:
   truth:
     level_window_s: 0.01
     cycle_window_s: 0.01
-  # The voice drawn per singer (the issue's ranges): F1 of [i] and [ɑ] by the length of the
-  # area function (270-350 Hz spans adult female [i], 750-900 Hz female [ɑ]; Hillenbrand
-  # et al. 1995, JASA 97:3099), p_sub conversational to loud (Titze 1994, ch. 3).
+  # The voice drawn per singer, uniform over each range: F1 of [i] and [ɑ] (Hz) by the
+  # length of the area function (270-350 Hz spans adult female [i], 750-900 Hz female [ɑ];
+  # Hillenbrand et al. 1995, JASA 97:3099), p_sub (Pa) conversational to loud (Titze 1994,
+  # ch. 3; notes: docs/config-notes.md#insilico.voice).
   voice:
     f1_range_hz:
       i: [270.0, 350.0]
@@ -1085,8 +1079,8 @@ insilico:
     sample_rate_hz: 16000
     peak_amplitude: 0.5
     noise_floor_dbfs: -65.0
-  # The paper's fixed vowel effect and its SE (Table 2), the band of the compensation figure.
   # The researcher's exclusions sheet for the singers' glides (as exclusions_sheet; empty).
   exclusions_sheet: config/insilico_exclusions.tsv
+  # The paper's fixed vowel effect and its SE (Table 2), the band of the compensation figure.
   paper_vowel_effect: -0.017
   paper_vowel_effect_se: 0.007
