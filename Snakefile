@@ -36,6 +36,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/formants.smk"
 include: "workflow/rules/stats.smk"
 include: "workflow/rules/simulation.smk"
+include: "workflow/rules/peer_vtl.smk"
 include: "workflow/rules/insilico.smk"
 include: "workflow/rules/report.smk"
 

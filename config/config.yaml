@@ -928,8 +928,8 @@ simulator:
           oe: {file: maeda_oe.csv, length_scale: 0.80726, area_scale: 1.0, standin_for: "[ø:] of the paper (F1 = 647 Hz)"}
       # Q's own f̃0(Q) table (p_c = 0): f̃0 is about proportional to Q; 1.0–7.5 covers 160–960 Hz.
       calibration: {calibrated_by: twomass, p_min: 1.0, p_max: 7.5}
-  # VocalTractLab 2.4 as an independent peer of the simulator (rules at the
-  # end of workflow/rules/simulation.smk, target simulation_vtl, optional extra "peer").
+  # VocalTractLab 2.4 as an independent peer of the simulator (rules in
+  # workflow/rules/peer_vtl.smk, target simulation_vtl, optional extra "peer").
   # VTL (Birkholz, vocaltractlab.de; API 2.4.2 in PyPI vocaltractlab-cython 0.0.16) couples
   # a self-oscillating glottis to its own tube tract; see docs/simulator-peer.md.
   vtl:

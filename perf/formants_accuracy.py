@@ -133,7 +133,7 @@ def insilico_tables(results: Path, config: dict, gain: str) -> tuple[list, list]
 
 def vtl_glides(config: dict, cache: Path) -> dict:
     """shape -> (F1 of the transfer function, [rise, fall] GlideAudio), synthesised once and cached."""
-    from modallock.simulator.peer_vtl import run_vtl
+    from modallock.peer_vtl.glides import run_vtl
 
     cache.mkdir(parents=True, exist_ok=True)
     out = {}

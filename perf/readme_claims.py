@@ -27,9 +27,10 @@ from pathlib import Path
 import pandas as pd
 
 from modallock.config import load_config
+from modallock.simulator.checked import simulate_checked
 from modallock.simulator.glides import paper_glides
 from modallock.simulator.model import VowelModel, variant_config
-from modallock.simulator.stage import run_calibration, run_population, simulate_checked
+from modallock.simulator.stage import run_calibration, run_population
 
 #: name: (the README's figure, tolerance, table, column)
 CLAIMS = {

@@ -25,9 +25,9 @@ import pandas as pd
 import yaml
 
 from modallock.config import load_config
+from modallock.simulator.checked import simulate_checked
 from modallock.simulator.glides import calibrate, every_glide
 from modallock.simulator.model import VowelModel, deep_merge, variant_config
-from modallock.simulator.stage import simulate_checked
 
 
 def main() -> None:

@@ -13,10 +13,10 @@ from __future__ import annotations
 import argparse
 
 from modallock.config import load_config
+from modallock.simulator.checked import simulate_checked
 from modallock.simulator.glides import calibrate, experiment_glides
 from modallock.simulator.model import VowelModel, deep_merge, load_vowel, variant_config
 from modallock.simulator.population import draws
-from modallock.simulator.stage import simulate_checked
 
 
 def main() -> None:

@@ -166,7 +166,7 @@ def _timed_runs(model, p_steps, repeats: int) -> tuple[list, list]:
 
 def _print_vtl(sim: dict, args) -> None:
     """VocalTractLab's factor on a glide of the same length (docs/simulator-peer.md), if installed."""
-    from modallock.simulator.peer_vtl import real_time_factor
+    from modallock.peer_vtl.glides import real_time_factor
 
     try:
         rtf = real_time_factor(sim["vtl"], "2", 150.0, 450.0, args.duration, args.repeats)

@@ -15,7 +15,7 @@ from pathlib import Path
 import pandas as pd
 
 from modallock.config import load_config
-from modallock.simulator.peer_vtl import jump_rows, jumps_table
+from modallock.peer_vtl.jumps import jump_rows, jumps_table
 
 CRITERIA = ((0.03, 40.0), (0.1, 40.0), (0.15, 40.0), (0.2, 60.0))
 

@@ -20,7 +20,7 @@ pytestmark = pytest.mark.skipif(
 def test_vtl_oe_pooled_f1_within_3_percent_and_burg_far_off(config):
     from modallock.formants.accuracy import vtl_glides
     from modallock.formants.subject import subject_formants
-    from modallock.simulator.peer_vtl import run_vtl
+    from modallock.peer_vtl.glides import run_vtl
 
     run = run_vtl(
         "formants_2",

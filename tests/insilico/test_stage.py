@@ -23,7 +23,7 @@ def test_a_cohort_without_included_glides_gets_empty_tables_with_the_reason(tmp_
     glides.to_csv(path, index=False)
     out = {k: tmp_path / "stats" / f"{k}.csv" for k in ("table1", "ttests", "lme", "selection", "fit")}
     out["table1_md"] = tmp_path / "stats" / "table1.md"
-    run_stats(path, out, config["stats"])
+    run_stats(glides=path, **out, stats=config["stats"])
     assert len(pd.read_csv(out["lme"])) == 0
     note = out["lme"].with_suffix(".note.txt").read_text()
     assert "no included glide" in note and str(path) in note

@@ -1,7 +1,7 @@
 """The interactive source on the paper's [ø:] glides and the experiment's predicted [i], [ɑ]
 glides: the verdict of every glide, and what the folds do where they oscillate.
 
-Each glide runs three more times inside :func:`~modallock.simulator.stage.simulate_checked`
+Each glide runs three more times inside :func:`~modallock.simulator.checked.simulate_checked`
 (perturbed initial state, half time step), so this module takes about a minute of CPU.
 """
 
@@ -11,9 +11,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from modallock.simulator.checked import simulate_checked
 from modallock.simulator.glides import calibrate, experiment_glides, paper_glides
 from modallock.simulator.model import VowelModel, variant_config
-from modallock.simulator.stage import simulate_checked
 
 OE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
 PREDICTED = tuple(

@@ -168,7 +168,8 @@ def test_interactive_source_never_gives_the_tract_more_than_the_lungs(config):
 
 def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
     """A peer synthesiser's table (jumps.csv columns + source, no physics rows) joins the variants."""
-    from modallock.simulator.stage import COMPARISON_COLUMNS, JUMPS_CSV_COLUMNS, comparison_table
+    from modallock.simulator.comparison import COMPARISON_COLUMNS, comparison_table
+    from modallock.simulator.jumps import JUMPS_CSV_COLUMNS
 
     base = {c: np.nan for c in JUMPS_CSV_COLUMNS}
     ours = pd.DataFrame(
@@ -215,7 +216,9 @@ def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
             }
         ]
     ).to_csv(tmp_path / "physics.csv", index=False)
-    table = comparison_table([tmp_path / "jumps.csv", tmp_path / "vtl.csv"], tmp_path / "physics.csv")
+    table = comparison_table(
+        [pd.read_csv(tmp_path / "jumps.csv"), pd.read_csv(tmp_path / "vtl.csv")], pd.read_csv(tmp_path / "physics.csv")
+    )
     assert list(table.columns) == list(COMPARISON_COLUMNS)
     assert list(table["source"]) == ["paper", "vtl"]
     np.testing.assert_allclose(table["jump_hz"], [122.0, 115.0])
@@ -228,6 +231,15 @@ def test_comparison_takes_any_list_of_jumps_tables(tmp_path):
     )
     lines = (tmp_path / "c.md").read_text().splitlines()
     assert lines[0].startswith("| source | glide |") and len(lines) == 4 and "| vtl | vtl_rise |" in lines[3]
+    # a table without the source column is refused, naming its file
+    peer.drop(columns="source").to_csv(tmp_path / "nosource.csv", index=False)
+    with pytest.raises(ValueError, match=r"nosource\.csv: a jumps table needs a 'source' column"):
+        run_comparison(
+            [tmp_path / "jumps.csv", tmp_path / "nosource.csv"],
+            tmp_path / "physics.csv",
+            tmp_path / "c.csv",
+            tmp_path / "c.md",
+        )
 
 
 def test_variant_overrides_merge_and_a_misspelt_key_is_named(config):

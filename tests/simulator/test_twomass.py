@@ -139,8 +139,8 @@ def test_glides_meet_the_physics_limits_but_damping_and_overlap_at_high_pressure
     the damping ratio 0.215 of Ishizaka & Flanagan's ζ breaks its 0.2, and at 1000 Pa their soft collision
     (h = 3k) lets the folds overlap by 0.3 mm on [i] (the limit: 0.1; documented findings; a rest area of
     0.01 cm² does not change it, docs/simulator-physics.md)."""
+    from modallock.simulator.checked import simulate_checked
     from modallock.simulator.glides import experiment_glides, paper_glides
-    from modallock.simulator.stage import simulate_checked
 
     s = deep_merge(sim, {"flow": {"subglottal_pressure_pa": p_sub}})
     limits = s["physics"]["limits"]

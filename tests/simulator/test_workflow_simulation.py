@@ -6,8 +6,9 @@ import pandas as pd
 import pytest
 import yaml
 
+from modallock.simulator.comparison import COMPARISON_COLUMNS
 from modallock.simulator.diagnostics import PHYSICS_COLUMNS
-from modallock.simulator.stage import COMPARISON_COLUMNS, JUMPS_CSV_COLUMNS
+from modallock.simulator.jumps import JUMPS_CSV_COLUMNS
 
 pytestmark = pytest.mark.workflow
 

@@ -46,9 +46,11 @@ rule insilico_trial_list:
     input:
         code=script_code("insilico_trial_list.py"),
     output:
-        f"{INS_DIR}/trial_lists/{{singer}}.csv",
+        trial_list=f"{INS_DIR}/trial_lists/{{singer}}.csv",
     log:
         "logs/insilico/trial_list_{singer}.log",
+    benchmark:
+        "benchmarks/insilico_trial_list/{singer}.tsv"
     conda:
         CONDA_ENV
     params:
@@ -100,6 +102,8 @@ rule insilico_analyse:
         textgrid=f"{INS_DIR}/g{{gain}}/textgrids/{{subject}}.TextGrid",
     log:
         "logs/insilico/analyse_g{gain}_{subject}.log",
+    benchmark:
+        "benchmarks/insilico_analyse/g{gain}_{subject}.tsv"
     wildcard_constraints:
         subject=INS_SINGER_RE,
     conda:
@@ -127,6 +131,8 @@ rule insilico_aggregate:
         summary=f"{INS_DIR}/g{{gain}}/glides/summary.csv",
     log:
         "logs/insilico/aggregate_g{gain}.log",
+    benchmark:
+        "benchmarks/insilico_aggregate/g{gain}.tsv"
     conda:
         CONDA_ENV
     script:
@@ -147,6 +153,8 @@ rule insilico_stats:
         fit=f"{INS_DIR}/g{{gain}}/stats/lme_fit.csv",
     log:
         "logs/insilico/stats_g{gain}.log",
+    benchmark:
+        "benchmarks/insilico_stats/g{gain}.tsv"
     conda:
         CONDA_ENV
     params:
@@ -172,6 +180,8 @@ rule insilico_compensation:
         ),
     log:
         "logs/insilico/compensation.log",
+    benchmark:
+        "benchmarks/insilico_compensation/all.tsv"
     conda:
         CONDA_ENV
     params:
@@ -192,9 +202,13 @@ rule insilico_table1:
         table1=expand(f"{INS_DIR}/g{{gain}}/stats/table1.csv", gain=INS_GAINS),
         code=script_code("insilico_table1.py"),
     output:
-        report(f"{INS_DIR}/table1_vs_paper.csv", category=REPORT["insilico"], caption="../report/insilico_table1.rst"),
+        table=report(
+            f"{INS_DIR}/table1_vs_paper.csv", category=REPORT["insilico"], caption="../report/insilico_table1.rst"
+        ),
     log:
         "logs/insilico/table1.log",
+    benchmark:
+        "benchmarks/insilico_table1/all.tsv"
     conda:
         CONDA_ENV
     params:
@@ -211,7 +225,7 @@ rule insilico_singer_figure:
         subject=f"{INS_DIR}/g{{gain}}/recordings/{{singer}}/subject.json",
         code=script_code("insilico_singer_figure.py"),
     output:
-        report(
+        png=report(
             f"{INS_DIR}/g{{gain}}/figures/{{singer}}.png",
             category=REPORT["insilico"],
             subcategory="one singer's glides",
@@ -219,6 +233,8 @@ rule insilico_singer_figure:
         ),
     log:
         "logs/insilico/figure_g{gain}_{singer}.log",
+    benchmark:
+        "benchmarks/insilico_singer_figure/g{gain}_{singer}.tsv"
     conda:
         CONDA_ENV
     script:

@@ -72,6 +72,8 @@ rule simulation_calibrate:
         table="results/{vdir}/calibration.csv",
     log:
         "logs/{vdir}/calibrate.log",
+    benchmark:
+        "benchmarks/simulation_calibrate/{vdir}.tsv"
     wildcard_constraints:
         vdir="|".join(SIM_VDIRS[s] for s in SIM_CALIBRATING),
     conda:
@@ -150,6 +152,8 @@ rule simulation_jumps:
         table=report(f"{SIM_DIR}/jumps.csv", category=REPORT["simulation"], caption="../report/jumps.rst"),
     log:
         "logs/simulation/jumps.log",
+    benchmark:
+        "benchmarks/simulation_jumps/all.tsv"
     conda:
         CONDA_ENV
     params:
@@ -167,6 +171,8 @@ rule simulation_physics:
         table=report(f"{SIM_DIR}/physics.csv", category=REPORT["simulation"], caption="../report/physics.rst"),
     log:
         "logs/simulation/physics.log",
+    benchmark:
+        "benchmarks/simulation_physics/all.tsv"
     conda:
         CONDA_ENV
     script:
@@ -185,6 +191,8 @@ rule simulation_predicted_dr:
         table=f"{SIM_DIR}/predicted_dr.csv",
     log:
         "logs/simulation/predicted_dr.log",
+    benchmark:
+        "benchmarks/simulation_predicted_dr/all.tsv"
     conda:
         CONDA_ENV
     params:
@@ -211,6 +219,8 @@ rule simulation_comparison:
         markdown=f"{SIM_DIR}/comparison.md",
     log:
         "logs/simulation/comparison.log",
+    benchmark:
+        "benchmarks/simulation_comparison/all.tsv"
     conda:
         CONDA_ENV
     script:
@@ -255,57 +265,3 @@ ALL_TARGETS.extend(
     for d in SIM_POP_DIRS.values()
     for name in ("population.csv", "effect.csv", "effect.png")
 )
-
-
-# >>> VocalTractLab peer -----------------------------------------------------------
-# VocalTractLab 2.4 over the glide protocol of simulator.vtl: one job per run (a rise and a
-# fall), then vtl/jumps.csv (jumps.csv's columns and source = vtl) and vtl/summary.csv.
-# Needs the optional extra "peer" (vocaltractlab-cython); about 10-20 s of CPU per run, so
-# not part of `all`: `snakemake simulation_vtl`.
-if "vtl" in SIM:
-    VTL = SIM["vtl"]
-    VTL_RUNS = list(VTL["runs"])
-    VTL_DIR = f"{SIM_DIR}/vtl"
-
-    rule simulate_vtl_glide:
-        input:
-            code=script_code("simulate_vtl_glide.py"),
-        output:
-            trajectory=f"{VTL_DIR}/glides/{{run}}.csv",
-            wav=f"{VTL_DIR}/glides/{{run}}.wav",
-            png=report(
-                f"{VTL_DIR}/glides/{{run}}.png",
-                category=REPORT["simulation"],
-                subcategory="VocalTractLab",
-                labels={"run": "{run}"},
-                caption="../report/vtl_glide.rst",
-            ),
-        log:
-            "logs/simulation/vtl_{run}.log",
-        wildcard_constraints:
-            run="|".join(VTL_RUNS),
-        conda:
-            CONDA_ENV
-        params:
-            vtl=VTL,
-        script:
-            "../scripts/simulate_vtl_glide.py"
-
-    rule simulation_vtl:
-        input:
-            trajectories=expand(f"{VTL_DIR}/glides/{{run}}.csv", run=VTL_RUNS),
-            code=script_code("simulation_vtl.py"),
-        output:
-            jumps=f"{VTL_DIR}/jumps.csv",
-            summary=f"{VTL_DIR}/summary.csv",
-        log:
-            "logs/simulation/vtl_jumps.log",
-        conda:
-            CONDA_ENV
-        params:
-            vtl=VTL,
-        script:
-            "../scripts/simulation_vtl.py"
-
-
-# <<< VocalTractLab peer ------------------------------------------------------------------

@@ -3,7 +3,10 @@
 from modallock.simulator.stage import run_predicted
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:  # noqa: F821
-    o, p = snakemake.output, snakemake.params  # noqa: F821
-    run_predicted(snakemake.input.calibration, o.trajectory, o.physics, o.figures, p.sim, p.stimuli,  # noqa: F821
-                  p.source, snakemake.wildcards.vowel)  # noqa: F821
+with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
+    run_predicted(
+        calibration=snakemake.input.calibration,  # noqa: F821
+        vowel=snakemake.wildcards.vowel,  # noqa: F821
+        **snakemake.output,  # noqa: F821
+        **snakemake.params,  # noqa: F821
+    )

@@ -3,5 +3,5 @@
 from modallock.simulator.stage import run_calibration
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:  # noqa: F821
-    run_calibration(snakemake.output.table, snakemake.params.sim, snakemake.params.source)  # noqa: F821
+with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
+    run_calibration(**snakemake.output, **snakemake.params)  # noqa: F821

@@ -3,6 +3,6 @@
 from modallock.simulator.stage import run_comparison
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:  # noqa: F821
-    i, o = snakemake.input, snakemake.output  # noqa: F821
-    run_comparison(list(i.jumps), i.physics, o.table, o.markdown)
+with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
+    i = snakemake.input  # noqa: F821
+    run_comparison(jumps=list(i.jumps), physics=i.physics, **snakemake.output)  # noqa: F821

@@ -3,6 +3,6 @@
 from modallock.simulator.stage import run_jumps
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:  # noqa: F821
-    run_jumps(snakemake.input.trajectories, snakemake.input.robustness, snakemake.output.table,  # noqa: F821
-              snakemake.params.sim)  # noqa: F821
+with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
+    i = snakemake.input  # noqa: F821
+    run_jumps(trajectories=i.trajectories, robustness=i.robustness, **snakemake.output, **snakemake.params)  # noqa: F821

@@ -3,5 +3,5 @@
 from modallock.simulator.stage import run_physics
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:  # noqa: F821
-    run_physics(snakemake.input.rows, snakemake.output.table)  # noqa: F821
+with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
+    run_physics(rows=snakemake.input.rows, **snakemake.output)  # noqa: F821

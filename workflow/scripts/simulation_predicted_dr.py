@@ -3,6 +3,5 @@
 from modallock.simulator.stage import run_predicted_dr
 from modallock.smk import script_log
 
-with script_log(snakemake) as log:  # noqa: F821
-    p = snakemake.params  # noqa: F821
-    run_predicted_dr(snakemake.input.trajectories, snakemake.output.table, p.f_low_hz, p.dr)  # noqa: F821
+with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
+    run_predicted_dr(trajectories=snakemake.input.trajectories, **snakemake.output, **snakemake.params)  # noqa: F821

@@ -1,7 +1,7 @@
 """VocalTractLab glides as input of the formants stage: an accuracy check with a known F1 (run by
 perf/formants_accuracy.py and the tests, not by a rule).
 
-A VTL run (:func:`modallock.simulator.peer_vtl.run_vtl`) commands F0 up and back down; its
+A VTL run (:func:`modallock.peer_vtl.glides.run_vtl`) commands F0 up and back down; its
 rising and falling halves become two :class:`~modallock.formants.subject.GlideAudio`, with
 Praat's f0 of the run (subharmonic frames left out) as their track and the run's F1 from
 VTL's transfer function as the truth.

@@ -22,12 +22,13 @@ log = logging.getLogger(__name__)
 
 
 def run_sing(
-    folder, trial_list_csv, seed: int, gain_per_s: float, config: dict, calibration_csv, logger: logging.Logger = log
+    folder, trial_list, seed: int, gain: float, config: dict, calibration, logger: logging.Logger = log
 ) -> None:
-    """Rule ``insilico_sing``: one singer's session at one gain, in the recordings contract."""
+    """Rule ``insilico_sing``: one singer's session at the feedback gain ``gain`` (1/s) into
+    ``folder``, in the recordings contract, from her ``trial_list`` and the simulator's ``calibration``."""
     from .singer import write_singer
 
-    paths = write_singer(folder, trial_list_csv, seed, gain_per_s, config, calibration_csv, logger)
+    paths = write_singer(folder, trial_list, seed, gain, config, calibration, logger)
     logger.info("wrote %s", ", ".join(str(p) for p in paths.values()))
 
 
@@ -37,85 +38,79 @@ def _empty(path, columns, reason) -> None:
     Path(path).with_suffix(".note.txt").write_text(reason + "\n")
 
 
-def run_stats(glides_csv, out: dict, stats_cfg: dict, logger: logging.Logger = log) -> None:
+def run_stats(
+    glides, table1, table1_md, ttests, lme, selection, fit, stats: dict, logger: logging.Logger = log
+) -> None:
     """Rule ``insilico_stats``: Table 1, t-tests, Table 2 and model selection of one gain's
-    cohort by the statistics stage's functions; a cohort without enough qualified singers
-    gets empty tables (header only) and a ``.note.txt`` beside each with the reason."""
+    cohort (``glides``, its ``glides/all.csv``) by the statistics stage's functions; a cohort
+    without enough qualified singers gets empty tables (header only) and a ``.note.txt``
+    beside each with the reason."""
     from ..stats.data import StatsInputError
     from ..stats.descriptives import TABLE1_COLUMNS
     from ..stats.mixed import LME_COLUMNS, FitError
     from ..stats.stage import run_mixed, run_table1, run_ttests
 
     try:
-        run_table1(glides_csv, out["table1"], out["table1_md"], stats_cfg)
+        run_table1(glides, table1, table1_md, stats)
     except StatsInputError as exc:
-        logger.warning("no Table 1 for %s: %s", glides_csv, exc)
-        _empty(out["table1"], TABLE1_COLUMNS, str(exc))
-        Path(out["table1_md"]).write_text(f"No Table 1: {exc}\n")
+        logger.warning("no Table 1 for %s: %s", glides, exc)
+        _empty(table1, TABLE1_COLUMNS, str(exc))
+        Path(table1_md).write_text(f"No Table 1: {exc}\n")
     try:
-        run_ttests(glides_csv, out["ttests"], stats_cfg)
+        run_ttests(glides, ttests, stats)
     except StatsInputError as exc:
-        _empty(out["ttests"], ("test",), str(exc))
+        _empty(ttests, ("test",), str(exc))
     try:
-        run_mixed(glides_csv, out["lme"], out["selection"], out["fit"], stats_cfg)
+        run_mixed(glides, lme, selection, fit, stats)
     except (StatsInputError, FitError, ValueError, np.linalg.LinAlgError) as exc:
-        logger.warning("no mixed model for %s: %s", glides_csv, exc)
-        for key in ("lme", "selection", "fit"):
-            _empty(out[key], LME_COLUMNS if key == "lme" else ("term",), str(exc))
+        logger.warning("no mixed model for %s: %s", glides, exc)
+        for path, columns in ((lme, LME_COLUMNS), (selection, ("term",)), (fit, ("term",))):
+            _empty(path, columns, str(exc))
 
 
 def run_compensation(
     gains: list,
     delay_s: float,
-    glides_csvs: list,
-    subjects_csvs: list,
-    lme_csvs: list,
-    truth_csvs: dict,
-    trials_csvs: dict,
-    jumps_cfg: dict,
-    power_cfg: dict,
+    glides: list,
+    subjects: list,
+    lme: list,
+    truth: dict,
+    trials: dict,
+    jumps: dict,
+    power: dict,
     paper_effect: float,
     paper_se: float,
-    out_csv,
-    out_png,
+    csv,
+    png,
     logger: logging.Logger = log,
 ) -> pd.DataFrame:
-    """Rule ``insilico_compensation``: ``compensation.csv`` and its figure from every gain's
-    ``glides/all.csv``, ``subjects.csv``, ``stats/lme.csv`` and the singers' ``truth.csv``
-    (``truth_csvs`` and ``trials_csvs``: gain label -> list of paths)."""
+    """Rule ``insilico_compensation``: ``compensation.csv`` (``csv``) and its figure (``png``) from
+    every gain's ``glides/all.csv`` (``glides``), ``subjects.csv``, ``stats/lme.csv`` and the
+    singers' ``truth.csv`` and ``trials.csv`` (``truth`` and ``trials``: gain label -> list of
+    paths); ``jumps`` is ``simulator.jumps``, ``power`` the t-tests' power keys."""
     from .compensation import COMPENSATION_COLUMNS, compensation_row
     from .figures import plot_compensation
 
     rows = [
-        compensation_row(
-            g, delay_s, gc, sc, lc, truth_csvs[gain_label(g)], trials_csvs[gain_label(g)], jumps_cfg, power_cfg
-        )
-        for g, gc, sc, lc in zip(gains, glides_csvs, subjects_csvs, lme_csvs)
+        compensation_row(g, delay_s, gc, sc, lc, truth[gain_label(g)], trials[gain_label(g)], jumps, power)
+        for g, gc, sc, lc in zip(gains, glides, subjects, lme)
     ]
     table = pd.DataFrame(rows, columns=list(COMPENSATION_COLUMNS))
-    Path(out_csv).parent.mkdir(parents=True, exist_ok=True)
-    table.to_csv(out_csv, index=False, float_format="%.6f")
-    plot_compensation(table, paper_effect, paper_se, out_png)
+    Path(csv).parent.mkdir(parents=True, exist_ok=True)
+    table.to_csv(csv, index=False, float_format="%.6f")
+    plot_compensation(table, paper_effect, paper_se, png)
     logger.info("compensation:\n%s", table.drop(columns=["note"]).to_string(index=False))
     return table
 
 
-def run_table1_vs_paper(table1_csvs: list, gains: list, out_csv) -> pd.DataFrame:
+def run_table1_vs_paper(table1: list, gains: list, table) -> pd.DataFrame:
     """Rule ``insilico_table1``: the paper's Table 1 beside each gain's in-silico Table 1
-    (:func:`modallock.report.paper.compare_table1`, one block of rows per gain)."""
-    from ..report.paper import compare_table1
+    (``table1``, one per gain of ``gains``) to ``table`` (:func:`.table1.table1_vs_paper`)."""
+    from .table1 import table1_vs_paper
 
-    parts = []
-    for g, path in zip(gains, table1_csvs):
-        t = pd.read_csv(path)
-        if len(t) == 0:
-            continue
-        c = compare_table1(t.drop(columns=[k for k in ("note",) if k in t]))
-        c.insert(0, "gain_per_s", float(g))
-        parts.append(c)
-    out = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=["gain_per_s", "condition"])
-    Path(out_csv).parent.mkdir(parents=True, exist_ok=True)
-    out.to_csv(out_csv, index=False)
+    out = table1_vs_paper([pd.read_csv(path) for path in table1], gains)
+    Path(table).parent.mkdir(parents=True, exist_ok=True)
+    out.to_csv(table, index=False)
     return out
 
 

@@ -55,6 +55,10 @@ it (whether its flow sees ``p_c``, whether a controller sets β, whether its dam
 fixes ζ) the source itself says (``simulator.sources.base.GlottalSource``).
 
 All functions are pure (arrays in, numbers out).
+
+Length: the physics verdict is one referee, mutated as one file against its own tests
+(``[tool.mutmut]`` in ``pyproject.toml``, ``perf/mutation_score.py``); its limits, their
+measures and this description of them stay together.
 """
 
 from __future__ import annotations

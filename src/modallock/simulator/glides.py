@@ -355,3 +355,12 @@ def predicted_dr_table(trajectories: pd.DataFrame, f_low_hz: float, dr_cfg: dict
             }
         )
     return pd.DataFrame(rows, columns=list(PREDICTED_DR_COLUMNS))
+
+
+def predicted_dr_by_source(trajectories: pd.DataFrame, f_low_hz: float, dr_cfg: dict) -> pd.DataFrame:
+    """``predicted_dr.csv``: :func:`predicted_dr_table` of each variant's predicted trajectories
+    (``source`` column, variants in their order of appearance), with its ``source``."""
+    parts = []
+    for source, part in trajectories.groupby("source", sort=False):
+        parts.append(predicted_dr_table(part, f_low_hz, dr_cfg).assign(source=source))
+    return pd.concat(parts, ignore_index=True)

@@ -48,6 +48,10 @@ JUMP_COLUMNS = (
 #: Columns of a glide's robustness row (:func:`jump_robustness`).
 ROBUSTNESS_COLUMNS = ("glide", "source", "step_jump_diff_hz", "perturbation_jump_diff_hz", "irregular")
 
+#: Columns of the stage's ``jumps.csv``: those of :data:`JUMP_COLUMNS`, the variant and
+#: ``irregular`` (the jump moved by dt/2 or the perturbation, :func:`jump_robustness`).
+JUMPS_CSV_COLUMNS = ("glide", "source") + JUMP_COLUMNS[1:] + ("irregular",)
+
 
 def find_jumps(
     time_s: np.ndarray, f0_hz: np.ndarray, jump_min_hz: float, jump_window_s: float
@@ -147,6 +151,16 @@ def analyse_glide(traj: pd.DataFrame, f1_hz: float, cfg: dict) -> dict:
 def jumps_table(rows: list[dict]) -> pd.DataFrame:
     """``jumps.csv`` from the rows of :func:`analyse_glide`."""
     return pd.DataFrame(rows, columns=list(JUMP_COLUMNS))
+
+
+def jumps_csv_table(rows: list[dict], robustness: pd.DataFrame) -> pd.DataFrame:
+    """The stage's ``jumps.csv``: the rows of :func:`analyse_glide` (each with its ``source``)
+    and ``irregular`` from the robustness rows of the same (glide, source)."""
+    robust = robustness[["glide", "source", "irregular"]]
+    table = (
+        pd.DataFrame(rows).drop(columns="irregular", errors="ignore").merge(robust, on=["glide", "source"], how="left")
+    )
+    return table.reindex(columns=list(JUMPS_CSV_COLUMNS))
 
 
 def jump_difference(row_a: dict, row_b: dict) -> float:

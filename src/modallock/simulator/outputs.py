@@ -1,14 +1,18 @@
-"""Files of the simulation stage: WAV, per-step signals, trajectory CSV, spectrogram PNG."""
+"""Files of the simulation stage: WAV, per-step signals, spectrogram PNG and its title."""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 
 from ..pngfile import save_png_palette
 from .model import SimulationResult
+
+if TYPE_CHECKING:
+    from .glides import GlideSpec
 
 
 def write_wav(path: str | Path, res: SimulationResult, peak: float) -> None:
@@ -73,3 +77,13 @@ def plot_glide(
     # a palette PNG: the report embeds every glide of every source
     save_png_palette(fig, path, 120)
     plt.close(fig)
+
+
+def glide_title(spec: GlideSpec, source: str, physics: dict) -> str:
+    """Figure title: the glide, its variant and its physics verdict."""
+    fb = "with" if spec.feedback else "without"
+    verdict = "physics limits met" if physics["passes"] else f"breaks: {physics['failed'].replace(';', ', ')}"
+    return (
+        f"{spec.name} [{source}]: {spec.f_start_hz:.0f} → {spec.f_end_hz:.0f} Hz, {spec.duration_s:g} s, "
+        f"{fb} feedback\n{verdict}\n{physics['operating_point']}"
+    )

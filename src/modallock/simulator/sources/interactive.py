@@ -36,6 +36,10 @@ The aerodynamic force pair is the paper's Eq. (aeroforces) with the paper's velo
 the counter-pressure moment; the folds, the tract and the time stepping are those of the
 paper's variant. β follows the damping law of ``simulator.damping`` (see
 :func:`damping_array`), never the amplitude controller.
+
+Length: one glottal source is one module, as the other sources in this folder: its
+equations and its compiled time loop beside the steps the loop inlines (numba
+``inline="always"``), which are the equations above in code.
 """
 
 from __future__ import annotations

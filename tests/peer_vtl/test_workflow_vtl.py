@@ -15,8 +15,9 @@ import pandas as pd
 import pytest
 import yaml
 
+from modallock.peer_vtl.glides import TRAJECTORY_COLUMNS
+from modallock.peer_vtl.jumps import SUMMARY_COLUMNS, VTL_JUMP_COLUMNS
 from modallock.simulator.jumps import JUMP_COLUMNS
-from modallock.simulator.peer_vtl import SUMMARY_COLUMNS, TRAJECTORY_COLUMNS, VTL_JUMP_COLUMNS
 
 pytestmark = [
     pytest.mark.workflow,

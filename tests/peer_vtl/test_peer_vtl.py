@@ -13,7 +13,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from modallock.simulator import peer_vtl as pv
+from modallock.peer_vtl import glides, session
+from modallock.peer_vtl import jumps as peer_jumps
 from modallock.simulator.jumps import JUMP_COLUMNS
 
 needs_vtl = pytest.mark.skipif(
@@ -34,7 +35,7 @@ SPEAKER = """<speaker>
 
 
 def test_select_glottis_model_marks_exactly_the_named_model():
-    out = pv.select_glottis_model(SPEAKER, "Triangular glottis")
+    out = session.select_glottis_model(SPEAKER, "Triangular glottis")
     assert out.count('selected="1"') == 1
     assert '<glottis_model type="Triangular glottis" selected="1">' in out
     assert '<glottis_model type="Geometric glottis" selected="0">' in out
@@ -46,7 +47,7 @@ def test_select_glottis_model_marks_exactly_the_named_model():
 
 def test_select_glottis_model_names_the_models_it_has():
     with pytest.raises(ValueError, match=r"JD3\.speaker: no glottis model 'Triangle'.*Two-mass model"):
-        pv.select_glottis_model(SPEAKER, "Triangle", "JD3.speaker")
+        session.select_glottis_model(SPEAKER, "Triangle", "JD3.speaker")
 
 
 def test_bad_runs_are_refused_naming_the_key_and_the_choices():
@@ -56,16 +57,16 @@ def test_bad_runs_are_refused_naming_the_key_and_the_choices():
         '<glottis_model type="Triangular glottis" selected="0">',
         '<glottis_model type="Triangular glottis" selected="0">\n<shape name="modal">\n</shape>',
     )
-    assert pv.speaker_shapes(xml, "Triangular glottis") == (["a", "2"], ["modal"])
+    assert session.speaker_shapes(xml, "Triangular glottis") == (["a", "2"], ["modal"])
     cfg = {"speaker": "JD3", "glottis_model": "Triangular glottis", "glottis_shape": "modal"}
     run = {"tract_shape": "2", "f_low_hz": 150.0, "f_high_hz": 450.0, "duration_s": 2.5}
-    pv.check_run("r", run, cfg, xml)
+    session.check_run("r", run, cfg, xml)
     with pytest.raises(ValueError, match=r"simulator\.vtl\.runs\.r\.tract_shape: .* no tract shape 'i'; it has a, 2"):
-        pv.check_run("r", {**run, "tract_shape": "i"}, cfg, xml)
+        session.check_run("r", {**run, "tract_shape": "i"}, cfg, xml)
     with pytest.raises(ValueError, match=r"simulator\.vtl\.glottis_shape: .* no shape 'pressed'; it has modal"):
-        pv.check_run("r", run, {**cfg, "glottis_shape": "pressed"}, xml)
+        session.check_run("r", run, {**cfg, "glottis_shape": "pressed"}, xml)
     with pytest.raises(ValueError, match=r"simulator\.vtl\.runs\.r: f_high_hz \(150\.0\) must be above"):
-        pv.check_run("r", {**run, "f_high_hz": 150.0}, cfg, xml)
+        session.check_run("r", {**run, "f_high_hz": 150.0}, cfg, xml)
 
 
 def test_first_peak_is_the_lowest_resonance_to_a_fraction_of_a_bin():
@@ -85,15 +86,15 @@ def test_first_peak_is_the_lowest_resonance_to_a_fraction_of_a_bin():
     m = spectrum(fine)
     peaks = fine[1:-1][(m[1:-1] > m[:-2]) & (m[1:-1] > m[2:])]
     assert len(peaks) == 2 and peaks[0] == pytest.approx(315.5, abs=0.1)
-    assert pv.first_peak_hz(mag, fs, (100.0, 1500.0)) == pytest.approx(peaks[0], abs=0.2)  # bins are 2.7 Hz
-    assert pv.first_peak_hz(mag, fs, (600.0, 2000.0)) == pytest.approx(peaks[1], abs=0.5)
+    assert session.first_peak_hz(mag, fs, (100.0, 1500.0)) == pytest.approx(peaks[0], abs=0.2)  # bins are 2.7 Hz
+    assert session.first_peak_hz(mag, fs, (600.0, 2000.0)) == pytest.approx(peaks[1], abs=0.5)
     with pytest.raises(ValueError, match="no resonance .* between 2000 and 3000 Hz"):
-        pv.first_peak_hz(mag, fs, (2000.0, 3000.0))
+        session.first_peak_hz(mag, fs, (2000.0, 3000.0))
 
 
 def test_glide_commands_go_up_and_back_down_linearly():
     rate = 44100 / 110
-    c = pv.glide_commands(150.0, 450.0, 2.5, 0.3, rate)
+    c = glides.glide_commands(150.0, 450.0, 2.5, 0.3, rate)
     counts = c["phase"].value_counts()
     assert counts["settle"] == round(0.3 * rate) and counts["rise"] == round(2.5 * rate) + 1
     assert counts["fall"] == round(2.5 * rate)
@@ -105,7 +106,7 @@ def test_glide_commands_go_up_and_back_down_linearly():
     assert np.allclose(np.diff(c["time_s"]), 1 / rate)
     assert (c.loc[c["phase"] == "settle", "f_tilde_hz"] == 150.0).all()
     with pytest.raises(ValueError, match="fewer than two VTL frames"):
-        pv.glide_commands(150.0, 450.0, 0.001, 0.3, rate)
+        glides.glide_commands(150.0, 450.0, 0.001, 0.3, rate)
 
 
 def _harmonic_sound(t, f0, sub_mask, fs):
@@ -120,14 +121,14 @@ def _harmonic_sound(t, f0, sub_mask, fs):
 def test_f0_trajectory_tracks_the_oscillation_and_flags_subharmonic_frames(config):
     fs = 44100
     rate = fs / 110
-    commands = pv.glide_commands(250.0, 400.0, 0.6, 0.1, rate)
+    commands = glides.glide_commands(250.0, 400.0, 0.6, 0.1, rate)
     t = np.arange(int(commands["time_s"].iloc[-1] * fs)) / fs
     command = np.interp(t, commands["time_s"], commands["f_tilde_hz"])
     f0 = 0.9 * command  # a voice 10 % below its command
     sub = (t > 0.55) & (t < 0.65)  # around the top: period doubled
     audio = _harmonic_sound(t, f0, sub, fs)
-    traj = pv.f0_trajectory(audio, fs, commands, "synth", "2", 317.5, config["simulator"]["vtl"]["pitch"], 0.6)
-    assert list(traj.columns) == list(pv.TRAJECTORY_COLUMNS)
+    traj = glides.f0_trajectory(audio, fs, commands, "synth", "2", 317.5, config["simulator"]["vtl"]["pitch"], 0.6)
+    assert list(traj.columns) == list(glides.TRAJECTORY_COLUMNS)
     assert set(traj["glide"]) == {"synth_rise", "synth_fall"}
     inside = (traj["run_time_s"] > 0.58) & (traj["run_time_s"] < 0.62)
     assert traj.loc[inside, "subharmonic"].all()  # Praat's period = two cycles there
@@ -177,14 +178,14 @@ def _branch_run(step_hz=0.5, f1=320.0):
         )
     traj = pd.concat(rows, ignore_index=True)
     traj["run_time_s"] = np.arange(len(traj)) * dt
-    return traj[list(pv.TRAJECTORY_COLUMNS)]
+    return traj[list(glides.TRAJECTORY_COLUMNS)]
 
 
 def test_jumps_and_summary_of_a_run_with_known_branches(config):
     traj = _branch_run()
     cfg = config["simulator"]["vtl"]
-    rows = pv.jump_rows(traj, cfg["jumps"])
-    jumps = pv.jumps_table(rows)
+    rows = peer_jumps.jump_rows(traj, cfg["jumps"])
+    jumps = peer_jumps.jumps_table(rows)
     assert (
         list(jumps.columns) == [*JUMP_COLUMNS, *(() if "source" in JUMP_COLUMNS else ("source",))]
         and (jumps["source"] == "vtl").all()
@@ -196,7 +197,7 @@ def test_jumps_and_summary_of_a_run_with_known_branches(config):
     # 30 frames = 15 Hz of command here) before the drop at 400 Hz
     assert fall["n_jumps"] == 1 and fall["jump_from_hz"] == pytest.approx(415.5, abs=1.5)
     assert fall["jump_to_hz"] == pytest.approx(320, abs=0.1)
-    s = pv.run_summary(traj, jumps, cfg["lock_tolerance"])
+    s = peer_jumps.run_summary(traj, jumps, cfg["lock_tolerance"])
     assert s["rise_switch_f_tilde_hz"] == pytest.approx(430.0)
     assert s["fall_switch_f_tilde_hz"] == pytest.approx(400.0)
     assert s["hysteresis_hz"] == pytest.approx(30.0)
@@ -218,9 +219,9 @@ def test_jumps_and_summary_of_a_run_with_known_branches(config):
 def test_summary_of_a_run_without_jumps_is_nan_but_for_f1(config):
     traj = _branch_run()
     traj["f0_hz"] = traj["f_tilde_hz"] * 0.98
-    jumps = pv.jumps_table(pv.jump_rows(traj, config["simulator"]["vtl"]["jumps"]))
+    jumps = peer_jumps.jumps_table(peer_jumps.jump_rows(traj, config["simulator"]["vtl"]["jumps"]))
     assert (jumps["n_jumps"] == 0).all()
-    s = pv.run_summary(traj, jumps, 0.04)
+    s = peer_jumps.run_summary(traj, jumps, 0.04)
     assert s["f1_hz"] == 320.0 and np.isnan(s["hysteresis_hz"]) and np.isnan(s["plateau_f0_min_hz"])
 
 
@@ -233,11 +234,11 @@ def test_the_vtl_jump_criterion_counts_a_branch_switch_not_a_step_while_followin
     traj["time_s"] = traj["time_s"] * 100.0 / 120.0
     traj["f0_hz"] = np.where((cmd >= 320.0) & (cmd < 367.0), cmd - 25.0, cmd)
     cfg = config["simulator"]["vtl"]["jumps"]
-    assert (pv.jumps_table(pv.jump_rows(traj, cfg))["n_jumps"] == 0).all()
-    assert (pv.jumps_table(pv.jump_rows(traj, {**cfg, "jump_min_hz": 40.0}))["n_jumps"] == 1).all()
+    assert (peer_jumps.jumps_table(peer_jumps.jump_rows(traj, cfg))["n_jumps"] == 0).all()
+    assert (peer_jumps.jumps_table(peer_jumps.jump_rows(traj, {**cfg, "jump_min_hz": 40.0}))["n_jumps"] == 1).all()
     switched = _branch_run()
     switched["time_s"] = switched["time_s"] * 100.0 / 120.0
-    assert (pv.jumps_table(pv.jump_rows(switched, cfg))["n_jumps"] == 1).all()
+    assert (peer_jumps.jumps_table(peer_jumps.jump_rows(switched, cfg))["n_jumps"] == 1).all()
 
 
 def test_missing_vtl_says_how_to_install_it(monkeypatch):
@@ -252,13 +253,13 @@ def test_missing_vtl_says_how_to_install_it(monkeypatch):
 
     monkeypatch.setattr(builtins, "__import__", no_vtl)
     with pytest.raises(ImportError, match=r"pip install -e '\.\[peer\]'"):
-        pv.vtl_api()
+        session.vtl_api()
 
 
 @needs_vtl
 def test_vtl_speaker_has_the_triangular_glottis_and_the_reference_f1(config):
     cfg = config["simulator"]["vtl"]
-    with pv.VtlVoice(cfg["speaker"], cfg["glottis_model"]) as voice:
+    with session.VtlVoice(cfg["speaker"], cfg["glottis_model"]) as voice:
         # the triangular glottis's six control parameters (the geometric glottis has 11)
         assert voice.glottis_param_names() == ["F0", "PR", "XB", "XT", "AA", "AS"]
         assert voice.glottis("modal")[1] == pytest.approx(8000.0)  # lung pressure 800 Pa (in dPa)
@@ -267,29 +268,29 @@ def test_vtl_speaker_has_the_triangular_glottis_and_the_reference_f1(config):
             for s in ("2", "a")
         }
     assert f1["2"] == pytest.approx(318.0, abs=1.5) and f1["a"] == pytest.approx(668.0, abs=1.5)
-    vtl, _ = pv.vtl_api()
+    vtl, _ = session.vtl_api()
     assert vtl.get_constants()["n_glottis_params"] == 11  # the default speaker again after the block
 
 
 @needs_vtl
 def test_the_shipped_speaker_has_the_configured_shapes(config):
     cfg = config["simulator"]["vtl"]
-    text = pv.speaker_path(cfg["speaker"]).read_text()
-    tract, glottis = pv.speaker_shapes(text, cfg["glottis_model"])
+    text = session.speaker_path(cfg["speaker"]).read_text()
+    tract, glottis = session.speaker_shapes(text, cfg["glottis_model"])
     assert {"2", "a"} <= set(tract) and "modal" in glottis
     for run, run_cfg in cfg["runs"].items():
-        pv.check_run(run, run_cfg, cfg, text)
+        session.check_run(run, run_cfg, cfg, text)
     with pytest.raises(FileNotFoundError, match="simulator.vtl.speaker: 'XY9' is neither"):
-        pv.speaker_path("XY9")
+        session.speaker_path("XY9")
 
 
 @needs_vtl
 def test_vtl_synthesis_is_deterministic(config):
     cfg = config["simulator"]["vtl"]
-    with pv.VtlVoice(cfg["speaker"], cfg["glottis_model"]) as voice:
-        c = pv.glide_commands(200.0, 260.0, 0.15, 0.0, voice.frame_rate_hz)
+    with session.VtlVoice(cfg["speaker"], cfg["glottis_model"]) as voice:
+        c = glides.glide_commands(200.0, 260.0, 0.15, 0.0, voice.frame_rate_hz)
         tract = np.tile(voice.tract("2"), (len(c), 1))
-        glottis = pv.glottis_frames(c, voice.glottis("modal"), voice.glottis_param_names())
+        glottis = glides.glottis_frames(c, voice.glottis("modal"), voice.glottis_param_names())
         a, b = voice.synthesize(tract, glottis), voice.synthesize(tract, glottis)
     assert np.array_equal(a, b) and np.max(np.abs(a)) > 0.01
     assert np.allclose(glottis[:, 0], c["f_tilde_hz"]) and np.all(glottis[:, 1] == 8000.0)
