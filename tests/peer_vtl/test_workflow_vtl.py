@@ -72,5 +72,24 @@ def test_simulation_vtl_writes_jumps_in_the_simulators_columns(workflow_copy):
         assert traj["f0_hz"].notna().mean() > 0.8
         for ext in ("wav", "png"):
             assert (out / "glides" / f"{run}.{ext}").stat().st_size > 0
-        assert (workflow_copy.root / "logs" / "simulation" / f"vtl_{run}.log").is_file()
-    assert (workflow_copy.root / "logs" / "simulation" / "vtl_jumps.log").is_file()
+        assert (workflow_copy.root / "logs" / "peer_vtl" / f"glide_{run}.log").is_file()
+        assert (workflow_copy.root / "benchmarks" / "simulate_vtl_glide" / f"{run}.tsv").is_file()
+    assert (workflow_copy.root / "logs" / "peer_vtl" / "jumps.log").is_file()
+
+    # narrow params: a value of simulator.vtl reruns only the VTL jobs that read it
+    def plan_after(overrides: dict) -> dict:
+        before = workflow_copy.config_path.read_text()
+        workflow_copy.update_config(overrides)
+        try:
+            return workflow_copy.planned_jobs("simulation_vtl")
+        finally:
+            workflow_copy.config_path.write_text(before)
+
+    assert plan_after({}) == {}
+    every_run = {"simulate_vtl_glide": 2, "simulation_vtl": 1}
+    assert plan_after({"simulator": {"vtl": {"settle_s": 0.25}}}) == every_run
+    assert plan_after({"simulator": {"vtl": {"pitch": {"octave_cost": 0.02}}}}) == every_run
+    one_run = plan_after({"simulator": {"vtl": {"runs": {"shorta": {"duration_s": 0.7}}}}})
+    assert one_run == {"simulate_vtl_glide": 1, "simulation_vtl": 1}
+    assert plan_after({"simulator": {"vtl": {"lock_tolerance": 0.05}}}) == {"simulation_vtl": 1}
+    assert plan_after({"simulator": {"vtl": {"jumps": {"jump_min_hz": 50.0}}}}) == {"simulation_vtl": 1}

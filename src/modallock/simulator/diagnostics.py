@@ -57,8 +57,8 @@ fixes ζ) the source itself says (``simulator.sources.base.GlottalSource``).
 All functions are pure (arrays in, numbers out).
 
 Length: the physics verdict is one referee, mutated as one file against its own tests
-(``[tool.mutmut]`` in ``pyproject.toml``, ``perf/mutation_score.py``); its limits, their
-measures and this description of them stay together.
+(``[tool.mutmut]`` in ``pyproject.toml``; docs/development.md, "Mutation testing"); its
+limits, their measures and this description of them stay together.
 """
 
 from __future__ import annotations
