@@ -7,7 +7,7 @@ and an exit speed 4.7× the limit (``velocity_over_bernoulli_max``); and for the
 variant's predicted population a vowel effect of −0.10 with the 95 % interval [−0.21, +0.00].
 This script computes them with the functions the workflow's rules call
 (:func:`~modallock.simulator.stage.run_calibration`,
-:func:`~modallock.simulator.stage.simulate_checked`,
+:func:`~modallock.simulator.checked.simulate_checked`,
 :func:`~modallock.simulator.stage.run_population`), prints ``name=value`` lines and exits
 with an error naming every figure that no longer rounds to the README's (tolerance: half a
 unit of the README's last digit), so that a change that moves them shows::

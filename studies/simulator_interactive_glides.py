@@ -2,7 +2,7 @@
 point or with overrides merged into ``simulator.variants.<source>``.
 
 Runs the 8 [ø:] glides and the experiment's 8 glides over [i] and [ɑ] through
-:func:`modallock.simulator.stage.simulate_checked` (the glide, the 1e-9 perturbed
+:func:`modallock.simulator.checked.simulate_checked` (the glide, the 1e-9 perturbed
 glide, the glide at dt/2) and prints one line per glide: the checked figures of
 ``physics.csv``, the voiced fraction, the jumps (from -> to, plateau over F1) and the
 broken limits. ``--override`` takes YAML merged onto the interactive variant, e.g.

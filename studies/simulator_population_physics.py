@@ -2,7 +2,7 @@
 
 Runs the experiment's eight glides of the first ``--draws`` draws of
 ``simulator.population`` (each draw: both tracts' lengths scaled for F1 of [i], its own
-p_sub) through :func:`modallock.simulator.stage.simulate_checked` and prints one line per
+p_sub) through :func:`modallock.simulator.checked.simulate_checked` and prints one line per
 glide with the broken limits, then how many glides pass.
 
     python studies/simulator_population_physics.py --draws 5

@@ -2,7 +2,7 @@
 ``step_f0_diff_hz`` and ``step_voicing_mismatch``).
 
 Runs each named glide of a variant at ``dt`` and at ``dt/2`` (as
-:func:`modallock.simulator.stage.simulate_checked` does), and prints per glide the figures
+:func:`modallock.simulator.checked.simulate_checked` does), and prints per glide the figures
 of the check, the 50 ms window with the largest median ``|f0_dt − f0_dt/2|`` (its time, the
 two tracks' medians there, its voiced frames), and the frames voiced in one run only
 (their times and which run voices them)::

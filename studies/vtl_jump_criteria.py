@@ -5,7 +5,7 @@ and prints, for each (window, least change) pair, every glide's jump count and i
 from -> to medians, starting with simulator.jumps' own 40 Hz within 30 ms and ending with
 simulator.vtl.jumps'. No VTL run: only the analysis is repeated.
 
-    python benchmarks/vtl_jump_criteria.py
+    python studies/vtl_jump_criteria.py
 """
 
 from __future__ import annotations

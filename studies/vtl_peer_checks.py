@@ -7,7 +7,7 @@ of the branches and the hysteresis (reference: rise to ~435 Hz, fall to ~405 Hz,
 jumps (reference: about +115 Hz to ~440 Hz, about -80 Hz to ~319 Hz), the largest change of
 f0 within 50 ms, and for shape "a" the largest relative departure from the command.
 
-    python benchmarks/vtl_peer_checks.py
+    python studies/vtl_peer_checks.py
 """
 
 from __future__ import annotations
