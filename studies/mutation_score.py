@@ -2,7 +2,7 @@
 
 Runs mutmut (configured in ``[tool.mutmut]`` of pyproject.toml: the mutants of
 ``dr.py``, ``analysis/glides.py`` and ``simulator/diagnostics.py``, the tests of
-``tests/analysis/test_dr.py``, ``test_fullness_edges.py``, ``tests/simulator/test_physics.py``
+``tests/test_dr.py``, ``test_fullness_edges.py``, ``tests/simulator/test_physics.py``
 and ``test_physics_verdict.py``) on the three referees, with ``NUMBA_DISABLE_JIT=1`` so that
 the DR kernels run as Python and their mutants are reached, and prints per referee the
 number of mutants, killed and surviving, and the kill rate, as ``name=value`` lines; the

@@ -1,11 +1,10 @@
-"""Bad configuration and a bad subjects sheet stop with messages naming the key, file and row."""
+"""A bad subjects sheet stops with a message naming the file, the row and the column."""
 
 import pytest
 
-from modallock.config import ConfigError, load_config, validate_config
 from modallock.sheets import SheetError, read_subjects
 
-from ..conftest import PROJECT, deep_update
+from .conftest import PROJECT
 
 HEADER = "subject_id\tn_blocks\tseed\tsynthetic\tnotes\n"
 
@@ -46,17 +45,3 @@ def test_missing_and_unknown_columns(tmp_path):
     path.write_text("subject_id\tn_blocks\tage\nS1\t3\t30\n")
     with pytest.raises(SheetError, match="unknown column.*age"):
         read_subjects(path)
-
-
-def test_out_of_range_and_mistyped_config_keys_are_named(config):
-    with pytest.raises(ConfigError, match=r"stimuli\.glide\.constant_part_s: -0\.1 is less than the minimum"):
-        validate_config(deep_update(config, {"stimuli": {"glide": {"constant_part_s": -0.1}}}))
-    with pytest.raises(ConfigError, match=r"stimuli\.glide: Additional properties.*'ramps'"):
-        validate_config(deep_update(config, {"stimuli": {"glide": {"ramps": 0.01}}}))
-    with pytest.raises(ConfigError, match=r"trials\.block_size: 'x' is not of type 'integer'"):
-        validate_config(deep_update(config, {"trials": {"block_size": "x"}}))
-
-
-def test_missing_config_file(tmp_path):
-    with pytest.raises(ConfigError, match="does not exist"):
-        load_config(tmp_path / "nope.yaml")
