@@ -59,5 +59,7 @@ def test_ci_runs_the_readme_commands():
     assert install_and_run == "python3 -m pip install -e . && snakemake --cores 2"
     ci = [line for line in (PROJECT / ".ci" / "run").read_text().splitlines() if line and not line.startswith("#")]
     assert ci[-1] == install_and_test
+    # before it, the long tests that the README's command deselects: CI runs every test
+    assert ci[-2] == install_and_test + " -m long"
     assert any(re.search(r'venv/bin/python" -m pip install --quiet -e \.$', line) for line in ci)
     assert any(line.strip().startswith("snakemake --report") for line in ci)
