@@ -29,6 +29,9 @@ import sys
 sys.path.insert(0, {src!r})
 from modallock.reportfile import install_atomic_report
 
+# minutes of their own: in the long set (README, Tests)
+pytestmark = pytest.mark.long
+
 if {atomic!r}:
     install_atomic_report()
 

@@ -30,6 +30,9 @@ from modallock.config import ConfigError, check_relations
 from modallock.locks import LockHeldError, clear_stale_locks, process_kind
 from modallock.sheets import read_subjects, subject_channel
 
+# minutes of their own: in the long set (README, Tests)
+pytestmark = pytest.mark.long
+
 
 def analyse(folder, config, channel=None):
     rec = config["recordings"] if channel is None else {**config["recordings"], "channel": channel}

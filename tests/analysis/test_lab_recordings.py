@@ -23,6 +23,9 @@ from modallock.stimuli.trials import make_trial_list
 from modallock.synthetic import write_subject
 from modallock.synthetic.lab import dr_agreement, lab_cases, voice_rms, with_noise
 
+# minutes of their own: in the long set (README, Tests)
+pytestmark = pytest.mark.long
+
 SEED = 4242
 BLOCKS = 4
 

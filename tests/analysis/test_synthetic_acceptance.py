@@ -15,7 +15,8 @@ import pytest
 
 from modallock.analysis.accuracy import dr_errors, f0_errors
 
-pytestmark = pytest.mark.workflow
+# minutes of real Snakemake runs: in the long set (README, Tests)
+pytestmark = [pytest.mark.workflow, pytest.mark.long]
 
 COHORT = [
     {"subject_id": "syn01", "n_blocks": 1, "synthetic": "pass"},

@@ -8,7 +8,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-pytestmark = pytest.mark.workflow
+# minutes of real Snakemake runs: in the long set (README, Tests)
+pytestmark = [pytest.mark.workflow, pytest.mark.long]
 
 REAL_ONLY = [{"subject_id": "P01", "n_blocks": 1, "notes": "real, not recorded yet"}]
 

@@ -21,7 +21,8 @@ import yaml
 
 from .conftest import write_recording
 
-pytestmark = pytest.mark.workflow
+# minutes of real Snakemake runs: in the long set (README, Tests)
+pytestmark = [pytest.mark.workflow, pytest.mark.long]
 
 REAL_ONLY = [{"subject_id": "P01", "n_blocks": 1, "notes": "real, not recorded yet"}]
 

@@ -13,7 +13,8 @@ from modallock.insilico.accuracy import fading_ends, gain_accuracy
 from modallock.insilico.compensation import COMPENSATION_COLUMNS
 from modallock.insilico.singer import TRUTH_COLUMNS
 
-pytestmark = pytest.mark.workflow
+# minutes of real Snakemake runs: in the long set (README, Tests)
+pytestmark = [pytest.mark.workflow, pytest.mark.long]
 
 
 def test_no_feedback_no_counter_pressure_gives_no_vowel_effect(workflow_copy):

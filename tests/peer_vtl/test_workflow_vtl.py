@@ -19,8 +19,10 @@ from modallock.peer_vtl.glides import TRAJECTORY_COLUMNS
 from modallock.peer_vtl.jumps import SUMMARY_COLUMNS, VTL_JUMP_COLUMNS
 from modallock.simulator.jumps import JUMP_COLUMNS
 
+# a real VocalTractLab run: in the long set (README, Tests)
 pytestmark = [
     pytest.mark.workflow,
+    pytest.mark.long,
     pytest.mark.skipif(
         importlib.util.find_spec("vocaltractlab_cython") is None,
         reason="VocalTractLab is not installed (optional extra: pip install -e '.[peer]')",

@@ -15,6 +15,9 @@ from modallock.simulator.checked import simulate_checked
 from modallock.simulator.glides import calibrate, experiment_glides, paper_glides
 from modallock.simulator.model import VowelModel, variant_config
 
+# minutes of their own: in the long set (README, Tests)
+pytestmark = pytest.mark.long
+
 OE_GLIDES = ("oe_rise", "oe_fall", "oe_rise_nofb", "oe_sub_rise", "oe_sub_fall")
 PREDICTED = tuple(
     f"{speed}-{direction}-{vowel}"

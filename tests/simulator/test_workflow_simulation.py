@@ -10,7 +10,8 @@ from modallock.simulator.comparison import COMPARISON_COLUMNS
 from modallock.simulator.diagnostics import PHYSICS_COLUMNS
 from modallock.simulator.jumps import JUMPS_CSV_COLUMNS
 
-pytestmark = pytest.mark.workflow
+# minutes of real Snakemake runs: in the long set (README, Tests)
+pytestmark = [pytest.mark.workflow, pytest.mark.long]
 
 
 def test_simulation_stage_runs_and_writes_its_tables(workflow_copy):
