@@ -288,6 +288,66 @@ def load_config(path: str | Path = DEFAULT_CONFIG, validate: bool = True) -> dic
     return config
 
 
+# The config values a rule reads (light: the rule files call it when they are parsed).
+
+
+def pick(config: dict, *keys: str, under: str | None = None, source: str = "config/config.yaml") -> dict:
+    """Exactly the named keys of ``config``, as a nested dict of the same shape.
+
+    A rule's ``params`` hold what its script reads and nothing more, so that Snakemake's
+    ``params`` rerun trigger reruns a job when, and only when, a value it reads changes
+    (as PyPSA-Eur's ``config_provider``; docs/development.md, "Narrow params").
+
+    Parameters
+    ----------
+    config : dict
+        The workflow's configuration.
+    *keys : str
+        Dotted keys, e.g. ``"analysis.pitch"`` (a whole section) or ``"stimuli.glide.f_low_hz"``
+        (one value); with ``under``, relative to that section.
+    under : str, optional
+        A dotted section: keys are read inside it and the result is that section, narrowed
+        (``pick(config, "glide", under="stimuli")`` is ``{"glide": ...}``).
+    source : str
+        The config file named in the error.
+
+    Returns
+    -------
+    dict
+        The named keys only, nested as in ``config`` (new dicts; values shared with ``config``).
+
+    Raises
+    ------
+    KeyError
+        If a key is absent, naming the key, the section it is missing from and ``source``.
+    """
+    prefix = f"{under}." if under else ""
+    out: dict = {}
+    for key in keys:
+        full = prefix + key
+        node, target = config, out
+        parts = full.split(".")
+        for depth, part in enumerate(parts):
+            if not isinstance(node, dict) or part not in node:
+                where = ".".join(parts[:depth]) or "the top level"
+                have = ", ".join(map(str, node)) if isinstance(node, dict) else f"a {type(node).__name__}"
+                raise KeyError(
+                    f"config key {full!r} is missing: no {part!r} in {where} of {source} (have: {have}); "
+                    f"restore it from the project's config/config.yaml"
+                )
+            node = node[part]
+            if target.get(part) is node:
+                break  # a section named whole already holds this key
+            if depth < len(parts) - 1:
+                target = target.setdefault(part, {})
+            else:
+                target[part] = node
+    if under:
+        for part in under.split("."):
+            out = out.get(part, {})
+    return out
+
+
 # The simulator section's variants (light: the workflow reads them when it is parsed, before any
 # simulator module is imported).
 

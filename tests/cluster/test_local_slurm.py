@@ -29,7 +29,7 @@ import pytest
 from modallock.reproduce import comparable_bytes, differing_outputs, output_files
 
 from ..conftest import PROJECT, WorkflowCopy
-from ..workflow.test_pipeline import tiny_pipeline
+from ..workflow.test_pipeline import small_pipeline
 
 pytestmark = [pytest.mark.cluster, pytest.mark.workflow]
 
@@ -61,18 +61,6 @@ def local_slurm():
     setup_cluster("slurmdbd")
     yield
     setup_cluster("slurmdbd")
-
-
-def small_pipeline(wf: WorkflowCopy) -> None:
-    """The tiny pipeline of the workflow tests with two synthetic subjects (both qualify)."""
-    tiny_pipeline(wf)
-    wf.write_subjects(
-        [
-            {"subject_id": "P01", "n_blocks": 1, "notes": "real subject: playback only"},
-            {"subject_id": "v1", "n_blocks": 1, "synthetic": "pass"},
-            {"subject_id": "v2", "n_blocks": 1, "synthetic": "pass"},
-        ]
-    )
 
 
 def run_snakemake(wf: WorkflowCopy, *args: str) -> subprocess.CompletedProcess:

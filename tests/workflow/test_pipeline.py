@@ -53,6 +53,18 @@ def tiny_pipeline(wf):
     wf.config_path.write_text(yaml.safe_dump(cfg, sort_keys=False, allow_unicode=True))
 
 
+def small_pipeline(wf: WorkflowCopy) -> None:
+    """The tiny pipeline of the workflow tests with two synthetic subjects (both qualify)."""
+    tiny_pipeline(wf)
+    wf.write_subjects(
+        [
+            {"subject_id": "P01", "n_blocks": 1, "notes": "real subject: playback only"},
+            {"subject_id": "v1", "n_blocks": 1, "synthetic": "pass"},
+            {"subject_id": "v2", "n_blocks": 1, "synthetic": "pass"},
+        ]
+    )
+
+
 def tree_digest(folder):
     return {
         p.relative_to(folder): hashlib.sha256(p.read_bytes()).hexdigest()

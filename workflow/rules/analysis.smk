@@ -35,7 +35,19 @@ ANALYSIS_SUBJECTS = merge_subjects(
 # Only these ids match {subject} in the rules below (keeps all.csv / summary.csv apart).
 ANALYSIS_SUBJECT_RE = "|".join(re.escape(s) for s in ANALYSIS_SUBJECTS) or "(?!)"
 RECORDED_SUBJECT_RE = "|".join(re.escape(s) for s in RECORDED_SUBJECTS) or "(?!)"
-ANALYSIS_CONFIG = {k: v for k, v in config["analysis"].items() if k != "figures"}
+# What a subject's analysis reads of the analysis section: not the figures, nor the folder of
+# the synthetic recordings (its folder param) nor dr.min_gamma_cents (checked when the workflow starts).
+ANALYSIS_KEYS = (
+    "window",
+    "pitch",
+    "dr.gamma",
+    "dr.n_bands",
+    "dr.treatment",
+    "exclusion",
+    "qualification",
+    "schedule_check",
+    "voicing",
+)
 ALIGN = bool(config["recordings"]["align"])
 # Digests of the recordings' content are remembered here (by size, time stamps, inode).
 DIGEST_CACHE = ".snakemake/modallock/recording_digests.json"
@@ -62,6 +74,8 @@ rule align_recording:
         trials="results/alignment/{subject}_trials.csv",
     log:
         "logs/analysis/align_{subject}.log",
+    benchmark:
+        "benchmarks/align_recording/{subject}.tsv"
     wildcard_constraints:
         subject=RECORDED_SUBJECT_RE,
     conda:
@@ -69,9 +83,10 @@ rule align_recording:
     params:
         folder=lambda w: FOLDER[w.subject],
         content=lambda w: content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE),
-        recordings=lambda w: recordings_config(w.subject),
-        stimuli=config["stimuli"],
-        analysis=ANALYSIS_CONFIG,
+        # the folder is its own param
+        recordings=lambda w: recordings_config(w.subject, ("dir", "align")),
+        stimuli=pick_config("glide", under="stimuli"),
+        analysis=pick_config("voicing", under="analysis"),
     script:
         "../scripts/align_recording.py"
 
@@ -106,9 +121,9 @@ rule analyse_subject:
             content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE) if w.subject in RECORDED_SUBJECTS else {}
         ),
         # the alignment's settings reach this job through its aligned schedule (input)
-        recordings=lambda w: recordings_config(w.subject, ("align", "sync_channel", "alignment")),
-        stimuli=config["stimuli"],
-        analysis=ANALYSIS_CONFIG,
+        recordings=lambda w: recordings_config(w.subject, ("dir", "align", "sync_channel", "alignment")),
+        stimuli=pick_config("glide", under="stimuli"),
+        analysis=pick_config(*ANALYSIS_KEYS, under="analysis"),
     script:
         "../scripts/analyse_subject.py"
 
@@ -141,13 +156,15 @@ rule glide_figure:
         ),
     log:
         "logs/analysis/figure_{subject}.log",
+    benchmark:
+        "benchmarks/glide_figure/{subject}.tsv"
     wildcard_constraints:
         subject=ANALYSIS_SUBJECT_RE,
     conda:
         CONDA_ENV
     params:
-        stimuli=config["stimuli"],
-        analysis=config["analysis"],
+        stimuli=pick_config("glide", under="stimuli"),
+        analysis=pick_config("dr.gamma", "figures", under="analysis"),
     script:
         "../scripts/glide_figure.py"
 

@@ -7,6 +7,7 @@ from pathlib import Path
 import modallock
 from snakemake.logging import logger
 from modallock.codeinputs import ClosureCache
+from modallock.config import pick
 from modallock.locks import LockHeldError, clear_stale_locks
 from modallock.sheets import read_subjects, subject_channel
 
@@ -83,6 +84,16 @@ _CLOSURES = ClosureCache(
 def script_code(script):
     """A rule's ``code`` input: the package modules its script imports, transitively."""
     return _CLOSURES(script)
+
+
+def pick_config(*keys, under=None):
+    """Exactly the named config values, nested as in the config (``modallock.config.pick``).
+
+    Every rule's ``params`` name only what its script reads: Snakemake's ``params`` trigger
+    then reruns a job when a value it reads changes, and only then (docs/development.md,
+    "Narrow params"; tests/workflow/test_narrow_params.py).
+    """
+    return pick(config, *keys, under=under, source=" + ".join(map(str, workflow.configfiles)))
 
 
 def recordings_config(subject, drop=()):

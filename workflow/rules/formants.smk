@@ -37,11 +37,12 @@ rule formants_subject:
         content=lambda w: (
             content_digest(RECORDING_FILES[w.subject], DIGEST_CACHE) if w.subject in RECORDED_SUBJECTS else {}
         ),
-        recordings={k: v for k, v in config["recordings"].items() if k not in ("align", "sync_channel", "alignment")},
-        stimuli=config["stimuli"],
+        recordings=pick_config("channel", "min_sample_rate_hz", under="recordings"),
+        stimuli=pick_config("glide", under="stimuli"),
         window=config["analysis"]["window"],
         clip_level=config["analysis"]["exclusion"]["clip_level"],
-        formants=config["formants"],
+        # the figure's size of the harmonic levels, not its resolution
+        formants=pick_config(*(k for k in config["formants"] if k != "figure"), "figure.max_points", under="formants"),
         seed=config["seed"],
     script:
         "../scripts/formants_subject.py"
@@ -69,7 +70,7 @@ rule formants_figure:
     conda:
         CONDA_ENV
     params:
-        figure=config["formants"]["figure"],
+        figure=pick_config("dpi", under="formants.figure"),
     script:
         "../scripts/formants_figure.py"
 
@@ -107,7 +108,7 @@ rule formants_locking:
     conda:
         CONDA_ENV
     params:
-        stats={k: config["stats"][k] for k in ("lme", "min_subjects")},
+        stats=pick_config("lme", "min_subjects", under="stats"),
     script:
         "../scripts/formants_locking.py"
 

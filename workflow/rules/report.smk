@@ -49,10 +49,12 @@ rule report_headline:
         html="results/report/headline.html",
     log:
         "logs/report/headline.log",
+    benchmark:
+        "benchmarks/report_headline/all.tsv"
     conda:
         CONDA_ENV
     params:
-        report=config["report"],
+        report=pick_config("locking_sketch", "phi_bound_glides", "agreement.z_within", "decimals", under="report"),
     script:
         "../scripts/report_headline.py"
 
@@ -94,6 +96,8 @@ rule report_tables:
         },
     log:
         "logs/report/tables.log",
+    benchmark:
+        "benchmarks/report_tables/all.tsv"
     conda:
         CONDA_ENV
     params:
@@ -129,6 +133,8 @@ rule report_figures:
         ),
     log:
         "logs/report/report_figures.log",
+    benchmark:
+        "benchmarks/report_figures/all.tsv"
     conda:
         CONDA_ENV
     script:
@@ -159,6 +165,8 @@ rule simulator_figure:
         ),
     log:
         "logs/report/simulator_figure.log",
+    benchmark:
+        "benchmarks/simulator_figure/all.tsv"
     conda:
         CONDA_ENV
     script:

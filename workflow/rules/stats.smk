@@ -33,7 +33,7 @@ rule stats_table1:
     conda:
         CONDA_ENV
     params:
-        stats=config["stats"],
+        stats=pick_config("min_subjects", "table_digits", under="stats"),
     script:
         "../scripts/stats_table1.py"
 
@@ -49,7 +49,7 @@ rule stats_ttests:
     conda:
         CONDA_ENV
     params:
-        stats=config["stats"],
+        stats=pick_config("min_subjects", "nominal_dr", "ttests", under="stats"),
     script:
         "../scripts/stats_ttests.py"
 
@@ -66,10 +66,12 @@ rule stats_lme:
         fit="results/stats/lme_fit.csv",
     log:
         "logs/stats/lme.log",
+    benchmark:
+        "benchmarks/stats_lme/all.tsv"
     conda:
         CONDA_ENV
     params:
-        stats=config["stats"],
+        stats=pick_config("min_subjects", "lme", "model_selection.alpha", under="stats"),
     script:
         "../scripts/stats_lme.py"
 
@@ -86,7 +88,10 @@ rule montecarlo_dr:
     conda:
         CONDA_ENV
     params:
-        montecarlo=config["montecarlo"],
+        # the sweep's values are read by montecarlo_sweep only
+        montecarlo=pick_config(
+            "seed", "n_tokens", "mu_hz", "sigma_hz", "jump_hz", "f_low_hz", "gamma", "glide_hz", under="montecarlo"
+        ),
     script:
         "../scripts/montecarlo_dr.py"
 
@@ -100,9 +105,12 @@ rule montecarlo_sweep:
         png=report("results/montecarlo/dr_sweep.png", category=REPORT["montecarlo"], caption="../report/dr_sweep.rst"),
     log:
         "logs/stats/montecarlo_sweep.log",
+    benchmark:
+        "benchmarks/montecarlo_sweep/all.tsv"
     conda:
         CONDA_ENV
     params:
-        montecarlo=config["montecarlo"],
+        # the sweep's own jump sizes and token count; not mu_hz, jump_hz, n_tokens of the paper's table
+        montecarlo=pick_config("seed", "sigma_hz", "f_low_hz", "gamma", "glide_hz", "sweep", under="montecarlo"),
     script:
         "../scripts/montecarlo_sweep.py"

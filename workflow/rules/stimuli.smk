@@ -3,6 +3,11 @@
 # the session playback (WAV + schedule in the trials.csv format) per real subject.
 
 
+# The stimuli values a session's schedule is made of (onsets from the cue and glide
+# durations at the sample rate): the session playback and the synthetic subjects read these.
+SCHEDULE_STIMULI = ("sample_rate_hz", "glide", "cue.vowel_s", "cue.n_beeps", "cue.beep_s", "cue.beep_silence_s")
+
+
 rule stimuli:
     input:
         code=script_code("stimuli.py"),
@@ -15,6 +20,7 @@ rule stimuli:
     conda:
         CONDA_ENV
     params:
+        # every sound is made here: the whole section
         stimuli=config["stimuli"],
     script:
         "../scripts/stimuli.py"
@@ -32,7 +38,7 @@ rule trial_list:
     params:
         n_blocks=lambda w: int(SUBJECTS.loc[w.subject, "n_blocks"]),
         seed=lambda w: subject_seed_of(w.subject),
-        trials=config["trials"],
+        trials=config["trials"],  # the design's constraints and the search budget: all of it
     script:
         "../scripts/trial_list.py"
 
@@ -50,7 +56,7 @@ rule session_playback:
     conda:
         CONDA_ENV
     params:
-        stimuli=config["stimuli"],
+        stimuli=pick_config(*SCHEDULE_STIMULI, under="stimuli"),
         session=config["session"],
     script:
         "../scripts/session_playback.py"
@@ -82,8 +88,11 @@ rule stimuli_figures:
     conda:
         CONDA_ENV
     params:
-        stimuli=config["stimuli"],
-        trials=config["trials"],
+        stimuli=pick_config("glide", under="stimuli"),
+        # the design's constraints, not the search budget
+        trials=pick_config(
+            "block_size", "repeats_per_block", "max_identical_stimulus_run", "max_identical_factor_run", under="trials"
+        ),
         subjects=TRIAL_LIST_SUBJECTS,
     script:
         "../scripts/stimuli_figures.py"

@@ -30,7 +30,8 @@ rule synthesize_subject:
     params:
         profile=lambda w: SUBJECTS.loc[w.subject, "synthetic"],
         seed=lambda w: subject_seed_of(w.subject),
-        config={k: config[k] for k in ("stimuli", "session", "synthetic")},
+        # each behaviour profile reads its own part of the synthetic section: all of it
+        config=pick_config(*(f"stimuli.{k}" for k in SCHEDULE_STIMULI), "session", "synthetic"),
     script:
         "../scripts/synthesize_subject.py"
 

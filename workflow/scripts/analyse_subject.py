@@ -4,6 +4,18 @@ from modallock.smk import script_log
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
     out, p = snakemake.output, snakemake.params
-    run_analyse_subject(snakemake.wildcards.subject, p.folder, p.source, p.recordings, p.stimuli, p.analysis,
-                        out.f0, out.glides, out.diagnostics, out.subject, out.textgrid,
-                        next(iter(snakemake.input.aligned), None), logger=log)
+    run_analyse_subject(
+        subject=snakemake.wildcards.subject,
+        folder=p.folder,
+        source=p.source,
+        recordings_cfg=p.recordings,
+        stimuli_cfg=p.stimuli,
+        analysis_cfg=p.analysis,
+        f0_csv=out.f0,
+        glides_csv=out.glides,
+        diagnostics_csv=out.diagnostics,
+        subject_csv=out.subject,
+        textgrid=out.textgrid,
+        aligned_trials_csv=next(iter(snakemake.input.aligned), None),
+        logger=log,
+    )

@@ -3,6 +3,13 @@ from modallock.analysis.stage import run_aggregate
 from modallock.smk import script_log
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
-    out = snakemake.output
-    run_aggregate(snakemake.input.glides, snakemake.input.subjects, snakemake.input.exclusions,
-                  out.glides, out.subjects, out.summary, logger=log)
+    i, o = snakemake.input, snakemake.output
+    run_aggregate(
+        glide_csvs=i.glides,
+        subject_csvs=i.subjects,
+        exclusions_tsv=i.exclusions,
+        all_csv=o.glides,
+        subjects_csv=o.subjects,
+        summary_csv=o.summary,
+        logger=log,
+    )

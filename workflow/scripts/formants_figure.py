@@ -3,5 +3,11 @@ from modallock.formants.stage import run_formants_figure
 from modallock.smk import script_log
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
-    run_formants_figure(snakemake.wildcards.subject, snakemake.input.levels, snakemake.input.table,
-                        snakemake.params.figure, snakemake.output[0], logger=log)
+    run_formants_figure(
+        subject=snakemake.wildcards.subject,
+        levels_csv=snakemake.input.levels,
+        formants_csv=snakemake.input.table,
+        figure_cfg=snakemake.params.figure,
+        png=snakemake.output[0],
+        logger=log,
+    )

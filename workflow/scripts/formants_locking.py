@@ -5,4 +5,13 @@ from modallock.smk import script_log
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
     i, o, p = snakemake.input, snakemake.output, snakemake.params
-    run_formants_locking(i.dr, i.subjects, p.stats, o.glides, o.locks, o.table1, o.lme, logger=log)
+    run_formants_locking(
+        dr_csv=i.dr,
+        subject_csvs=i.subjects,
+        stats_cfg=p.stats,
+        glides_out=o.glides,
+        locks_out=o.locks,
+        table1_out=o.table1,
+        lme_out=o.lme,
+        logger=log,
+    )

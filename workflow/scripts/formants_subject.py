@@ -5,6 +5,21 @@ from modallock.smk import script_log
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
     i, o, p = snakemake.input, snakemake.output, snakemake.params
-    run_formants_subject(snakemake.wildcards.subject, p.folder, p.recordings, p.stimuli, p.window, p.clip_level,
-                         p.formants, p.seed, i.f0, o.table, o.levels, next(iter(i.aligned), None),
-                         glides_csv=o.glides, textgrid_in=i.textgrid, textgrid_out=o.textgrid, logger=log)
+    run_formants_subject(
+        subject=snakemake.wildcards.subject,
+        folder=p.folder,
+        recordings_cfg=p.recordings,
+        stimuli_cfg=p.stimuli,
+        window_cfg=p.window,
+        clip_level=p.clip_level,
+        formants_cfg=p.formants,
+        seed=p.seed,
+        f0_csv=i.f0,
+        formants_csv=o.table,
+        levels_csv=o.levels,
+        aligned_trials_csv=next(iter(i.aligned), None),
+        glides_csv=o.glides,
+        textgrid_in=i.textgrid,
+        textgrid_out=o.textgrid,
+        logger=log,
+    )

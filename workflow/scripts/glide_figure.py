@@ -4,7 +4,15 @@ from modallock.analysis.stage import run_glide_figure
 from modallock.smk import script_log
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
-    pages = {name: path for name, path in snakemake.output.items() if name != "overview"}
-    run_glide_figure(snakemake.wildcards.subject, snakemake.input.f0, snakemake.input.glides,
-                     snakemake.params.stimuli, snakemake.params.analysis, snakemake.output.overview, pages,
-                     f1_csv=snakemake.input.f1, logger=log)
+    i, o, p = snakemake.input, snakemake.output, snakemake.params
+    run_glide_figure(
+        subject=snakemake.wildcards.subject,
+        f0_csv=i.f0,
+        glides_csv=i.glides,
+        stimuli_cfg=p.stimuli,
+        analysis_cfg=p.analysis,
+        png=o.overview,
+        pages={name: path for name, path in o.items() if name != "overview"},
+        f1_csv=i.f1,
+        logger=log,
+    )

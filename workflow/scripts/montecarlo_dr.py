@@ -4,4 +4,4 @@ from modallock.smk import script_log
 from modallock.stats.stage import run_montecarlo
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
-    run_montecarlo(snakemake.output[0], snakemake.params.montecarlo)
+    run_montecarlo(out_csv=snakemake.output[0], mc_cfg=snakemake.params.montecarlo)

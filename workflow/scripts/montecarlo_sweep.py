@@ -5,4 +5,4 @@ from modallock.stats.stage import run_sweep
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
     out = snakemake.output
-    run_sweep(snakemake.input.main, out.csv, out.png, snakemake.params.montecarlo)
+    run_sweep(main_csv=snakemake.input.main, sweep_csv=out.csv, figure_png=out.png, mc_cfg=snakemake.params.montecarlo)

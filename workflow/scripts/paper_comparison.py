@@ -2,8 +2,13 @@
 from modallock.report.stage import run_paper_comparison
 from modallock.smk import script_log
 
-with script_log(snakemake):
+with script_log(snakemake):  # noqa: F821 (snakemake is injected)
     i, o = snakemake.input, snakemake.output
-    run_paper_comparison(i.table1, i.lme, i.ttests, i.montecarlo,
-                         {"table1": o.table1, "table2": o.table2, "ttests": o.ttests, "montecarlo": o.montecarlo},
-                         snakemake.params.z_within)
+    run_paper_comparison(
+        table1_csv=i.table1,
+        lme_csv=i.lme,
+        ttests_csv=i.ttests,
+        montecarlo_csv=i.montecarlo,
+        out={"table1": o.table1, "table2": o.table2, "ttests": o.ttests, "montecarlo": o.montecarlo},
+        z_within=snakemake.params.z_within,
+    )

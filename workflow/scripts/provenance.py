@@ -2,6 +2,11 @@
 from modallock.report.stage import run_provenance
 from modallock.smk import script_log
 
-with script_log(snakemake):
+with script_log(snakemake):  # noqa: F821 (snakemake is injected)
     # the git state of the checkout this script belongs to
-    run_provenance(snakemake.config, snakemake.scriptdir, snakemake.input.lock, snakemake.output[0])
+    run_provenance(
+        config=snakemake.config,
+        project_dir=snakemake.scriptdir,
+        lock_txt=snakemake.input.lock,
+        provenance_json=snakemake.output[0],
+    )

@@ -2,7 +2,16 @@
 from modallock.report.stage import run_headline
 from modallock.smk import script_log
 
-with script_log(snakemake):
+with script_log(snakemake):  # noqa: F821 (snakemake is injected)
     i, o = snakemake.input, snakemake.output
-    run_headline({"table1": i.table1, "table2": i.table2, "ttests": i.ttests, "montecarlo": i.montecarlo},
-                 i.jumps, i.physics, i.subjects_sheet, i.subjects, i.glides, snakemake.params.report, o.csv, o.html)
+    run_headline(
+        comparisons={"table1": i.table1, "table2": i.table2, "ttests": i.ttests, "montecarlo": i.montecarlo},
+        jumps_csv=i.jumps,
+        physics_csv=i.physics,
+        subjects_sheet=i.subjects_sheet,
+        subjects_csv=i.subjects,
+        glides_csv=i.glides,
+        report_cfg=snakemake.params.report,
+        headline_csv=o.csv,
+        headline_html=o.html,
+    )

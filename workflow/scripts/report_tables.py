@@ -2,7 +2,10 @@
 from modallock.report.stage import run_report_tables
 from modallock.smk import script_log
 
-with script_log(snakemake):
-    names = [n for n in snakemake.output.keys()]
-    run_report_tables({n: snakemake.input[n] for n in names}, {n: snakemake.output[n] for n in names},
-                      snakemake.params.decimals)
+with script_log(snakemake):  # noqa: F821 (snakemake is injected)
+    names = list(snakemake.output.keys())
+    run_report_tables(
+        csvs={n: snakemake.input[n] for n in names},
+        htmls={n: snakemake.output[n] for n in names},
+        decimals=snakemake.params.decimals,
+    )

@@ -2,6 +2,8 @@
 from modallock.report.stage import run_simulator_figure
 from modallock.smk import script_log
 
-with script_log(snakemake):
+with script_log(snakemake):  # noqa: F821 (snakemake is injected)
     i = snakemake.input
-    run_simulator_figure(i.simulated, i.jumps, i.peer, snakemake.output[0])
+    run_simulator_figure(
+        simulated_csvs=i.simulated, jumps_csv=i.jumps, peer_csvs=i.peer, figure_path=snakemake.output[0]
+    )

@@ -5,4 +5,10 @@ from modallock.stats.stage import run_mixed
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
     out = snakemake.output
-    run_mixed(snakemake.input.glides, out.lme, out.selection, out.fit, snakemake.params.stats)
+    run_mixed(
+        glides_csv=snakemake.input.glides,
+        lme_csv=out.lme,
+        selection_csv=out.selection,
+        fit_csv=out.fit,
+        stats_cfg=snakemake.params.stats,
+    )

@@ -4,4 +4,4 @@ from modallock.smk import script_log
 from modallock.stats.stage import run_ttests
 
 with script_log(snakemake) as log:  # noqa: F821 (snakemake is injected)
-    run_ttests(snakemake.input.glides, snakemake.output[0], snakemake.params.stats)
+    run_ttests(glides_csv=snakemake.input.glides, ttests_csv=snakemake.output[0], stats_cfg=snakemake.params.stats)
