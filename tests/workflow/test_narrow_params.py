@@ -121,6 +121,9 @@ def edited(text: str, key: str, value) -> str:
 def complete(tmp_path_factory) -> WorkflowCopy:
     wf = WorkflowCopy(tmp_path_factory.mktemp("narrow") / "wf")
     small_pipeline(wf)
+    # one glottal source and one predicted vowel: the DAG keeps every rule of the default
+    # target, at a third of the simulator's work (the singers' source must be one of them)
+    wf.update_config({"simulator": {"sources": ["paper"], "predicted_vowels": ["a"]}, "insilico": {"source": "paper"}})
     wf.run()
     assert wf.planned_jobs() == {}, "a complete run must leave nothing to do"
     return wf

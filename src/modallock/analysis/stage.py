@@ -1,7 +1,8 @@
 """File-to-file steps of the analysis stage (called by ``workflow/scripts/*.py`` of its rules).
 
 Each function reads its inputs, calls the pure functions of :mod:`modallock.analysis`
-and writes its outputs; ``*_cfg`` are sections of ``config/config.yaml``.
+and writes its outputs; ``*_cfg`` are sections of ``config/config.yaml``, narrowed by each
+rule to the keys it reads.
 """
 
 from __future__ import annotations

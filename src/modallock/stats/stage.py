@@ -2,7 +2,7 @@
 
 Each function reads its inputs, calls the pure functions of the subpackage and writes
 its outputs; ``stats_cfg`` / ``mc_cfg`` are the ``stats`` / ``montecarlo`` sections of
-``config/config.yaml``.
+``config/config.yaml``, narrowed by each rule to the keys it reads.
 """
 
 from __future__ import annotations

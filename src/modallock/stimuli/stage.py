@@ -3,7 +3,7 @@ session_playback,stimuli_figures}.py``, one per rule).
 
 Each function reads its inputs, calls the pure functions of the subpackage and writes its
 outputs; ``stimuli_cfg``, ``trials_cfg`` and ``session_cfg`` are the ``stimuli``, ``trials``
-and ``session`` sections of ``config/config.yaml``. Each imports what its rule needs inside
+and ``session`` sections of ``config/config.yaml``, narrowed by the rule to the keys it reads. Each imports what its rule needs inside
 the function, so that an edit to the trial-list code does not rerun the sound rules (see
 :mod:`modallock.codeinputs`).
 """

@@ -20,7 +20,8 @@ def run_synthesize_subject(subject: str, trial_list_csv, profile: str, seed: int
     profile, seed
         Her behaviour profile and seed (``config/subjects.tsv``).
     config : dict
-        The ``stimuli``, ``session`` and ``synthetic`` sections of ``config/config.yaml``.
+        The ``stimuli`` (the session schedule's keys), ``session`` and ``synthetic`` sections of
+        ``config/config.yaml``, as the rule narrows them.
     outputs : sequence of path
         The files the rule declares, all in one folder: ``session.wav``, ``trials.csv``,
         ``truth.csv``, ``truth_trials.csv``, ``subject.json``.
