@@ -31,7 +31,8 @@ from modallock.reproduce import comparable_bytes, differing_outputs, output_file
 from ..conftest import PROJECT, WorkflowCopy
 from ..workflow.test_pipeline import small_pipeline
 
-pytestmark = [pytest.mark.cluster, pytest.mark.workflow]
+# the tiny pipeline on a real Slurm: in the long set (README, Tests)
+pytestmark = [pytest.mark.cluster, pytest.mark.workflow, pytest.mark.long]
 
 SETUP = PROJECT / "tests" / "cluster" / "setup_local_slurm.sh"
 SLURM_CONF = Path("/etc/slurm/slurm.conf")

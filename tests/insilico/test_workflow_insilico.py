@@ -97,3 +97,11 @@ def test_no_feedback_no_counter_pressure_gives_no_vowel_effect(workflow_copy):
     wf.update_config({"insilico": {"heard": {"min_amplitude_mm": 0.01}}})
     assert wf.planned_jobs("insilico") == {}
     wf.config_path.write_text(before)
+    # at g > 0 she listens: the same edit reruns that cohort's singers, and only theirs
+    wf.update_config({"insilico": {"gains": [0, 2]}})
+    wf.run("insilico")
+    listening = wf.config_path.read_text()
+    wf.update_config({"insilico": {"heard": {"min_amplitude_mm": 0.01}}})
+    plan = wf.planned_jobs("insilico")
+    assert plan.get("insilico_sing") == 4 and plan.get("insilico_trial_list", 0) == 0, plan
+    wf.config_path.write_text(listening)

@@ -16,7 +16,8 @@ import yaml
 
 from ..conftest import WorkflowCopy
 
-pytestmark = pytest.mark.workflow
+# the whole pipeline with its report: in the long set (README, Tests)
+pytestmark = [pytest.mark.workflow, pytest.mark.long]
 
 TINY_GLIDES = {
     "short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 0.4, "feedback": True},
