@@ -21,6 +21,9 @@ from pathlib import Path
 
 import pytest
 
+# minutes of their own: in the long set (README, Tests)
+pytestmark = pytest.mark.long
+
 ROOT = Path(__file__).resolve().parents[1]
 BIG_BYTES = 2_000_000
 
@@ -28,9 +31,6 @@ SNAKEFILE = """
 import sys
 sys.path.insert(0, {src!r})
 from modallock.reportfile import install_atomic_report
-
-# minutes of their own: in the long set (README, Tests)
-pytestmark = pytest.mark.long
 
 if {atomic!r}:
     install_atomic_report()
