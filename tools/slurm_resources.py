@@ -11,7 +11,8 @@ columns: ``s`` wall seconds, ``max_rss`` MB, ``cpu_time`` s). Per rule this prin
 ``max_rss`` and the longest ``s`` over its jobs, and the request that covers them (the rule in
 ``--memory-headroom`` and ``--runtime-headroom``, default 2x each, memory rounded up to 100 MB,
 runtime to whole minutes and at least ``--min-runtime``): ``name=value`` lines, then the
-``set-resources:`` block to paste into the profile. ``--check`` compares that with the
+``set-resources:`` block to paste into the profile, for the rules whose request exceeds the
+profile's ``default-resources`` (the others run on the default). ``--check`` compares that with the
 profile's requests (``set-resources`` of the rule, else ``default-resources``) and names every
 rule whose request is below what the rule asks.
 """
@@ -88,8 +89,15 @@ def main() -> None:
     print(f"rules_below_their_peak={','.join(short) or 'none'}")
     if args.check:
         sys.exit(1 if short else 0)
-    print("# set-resources from", args.benchmarks)
-    print(yaml.safe_dump({"set-resources": block}, sort_keys=True), end="")
+    # a rule whose need the default request covers needs no line of its own
+    default = profile.get("default-resources", {})
+    above = {
+        rule: {k: max(v, int(default.get(k, 0))) for k, v in need.items()}
+        for rule, need in block.items()
+        if any(v > float(default.get(k, 0)) for k, v in need.items())
+    }
+    print(f"# set-resources from {args.benchmarks}: the rules whose need exceeds default-resources")
+    print(yaml.safe_dump({"set-resources": above}, sort_keys=True), end="")
 
 
 if __name__ == "__main__":

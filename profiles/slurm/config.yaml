@@ -33,10 +33,12 @@ groups:
   - glide_figure=subject
   - formants_subject=subject
 
-# Sizes from the benchmark files of a run of the default target (benchmarks/<rule>/*.tsv,
-# max_rss in MB and wall seconds, docs/cluster.md): the subjects' jobs peak under 550 MB, the
-# simulator's under 630 MB, every job under 30 s. The requests leave 2x headroom on memory;
-# runtime is in minutes.
+# Sizes from the benchmark files of a run of the default target and of `insilico` on the idle
+# 2-core machine (benchmarks/<rule>/*.tsv, max_rss MB and wall s; 16 Dec 2026), turned into
+# requests by `python tools/slurm_resources.py` (2x the peak memory, rounded up to 100 MB, and
+# 2x the longest wall time, at least 10 min; docs/cluster.md). Every job fits the default but
+# the three below; make them again after changing the config (`--check` names a rule whose
+# request is below its peak).
 default-resources:
   slurm_partition: "main"
   # slurm_account: "my_project"
@@ -44,18 +46,15 @@ default-resources:
   mem_mb: 1000
   cpus_per_task: 1
 set-resources:
-  # the simulator's glides (numba-compiled 20 µs loop): peak 624 MB, 13 s (the interactive
-  # variant's 16 s glide); they grow with simulator.glides
+  # a virtual singer's session on the two-mass folds: peak 596 MB, 17 s
+  insilico_sing:
+    mem_mb: 1200
+    runtime: 10
+  # the simulator's glides (numba-compiled 20 µs loop): peak 604 MB, 8.3 s (the 16 s glides)
   simulate_glide:
-    runtime: 30
     mem_mb: 1300
-  simulate_predicted:
-    runtime: 30
-    mem_mb: 1300
-  # the population of predicted glides: peak 320 MB, 21 s for simulator.population's draws
-  simulation_population:
-    runtime: 30
-    mem_mb: 1300
-  # Monte Carlo of the Duration Ratio: peak 190 MB, 1.5 s at config.montecarlo's draws
-  montecarlo_dr:
-    runtime: 15
+    runtime: 10
+  # a virtual subject's session: peak 524 MB, 4.3 s
+  synthesize_subject:
+    mem_mb: 1100
+    runtime: 10
