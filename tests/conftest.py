@@ -41,14 +41,11 @@ def config():
 
 
 def deep_update(base: dict, overrides: dict) -> dict:
-    """Return ``base`` with ``overrides`` merged in, recursively."""
-    out = copy.deepcopy(base)
-    for key, value in overrides.items():
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = deep_update(out[key], value)
-        else:
-            out[key] = value
-    return out
+    """Return a deep copy of ``base`` with ``overrides`` merged in, recursively (the tests may
+    change the result in place without touching the session's ``config``)."""
+    from modallock.config import deep_merge
+
+    return deep_merge(copy.deepcopy(base), overrides)
 
 
 class WorkflowCopy:

@@ -25,7 +25,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from compare_results import VOLATILE, digests
+from compare_results import compare
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -40,24 +40,6 @@ def run(project: Path, targets: list[str]) -> None:
     """``snakemake --cores 2 TARGETS`` in ``project``, with that checkout's package."""
     env = {**os.environ, "PYTHONPATH": str(project / "src")}
     subprocess.run(["snakemake", "--cores", "2", *targets], cwd=project, env=env, check=True)
-
-
-def compare(old: Path, new: Path) -> int:
-    """Print the comparison's ``name=value`` lines; return the number of files that differ."""
-    a, b = digests(old), digests(new)
-    both = sorted(set(a) & set(b))
-    compared = [f for f in both if f not in VOLATILE]
-    differ = [f for f in compared if a[f] != b[f]]
-    only = sorted(set(a) ^ set(b))
-    print(f"files_before={len(a)}")
-    print(f"files_after={len(b)}")
-    print(f"identical={len(compared) - len(differ)}/{len(compared)}")
-    for f in differ:
-        print(f"differs={f}")
-    for f in only:
-        print(f"only_in_{'before' if f in a else 'after'}={f}")
-    print(f"volatile_not_compared={','.join(v for v in VOLATILE if v in both)}")
-    return len(differ) + len(only)
 
 
 def main() -> None:

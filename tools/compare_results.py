@@ -27,15 +27,11 @@ def digests(root: Path) -> dict[str, str]:
     return out
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("old", type=Path)
-    ap.add_argument("new", type=Path)
-    ap.add_argument("--volatile", nargs="*", default=list(VOLATILE))
-    args = ap.parse_args()
-    old, new = digests(args.old), digests(args.new)
+def compare(old_root: Path, new_root: Path, volatile=VOLATILE) -> int:
+    """Print the comparison's ``name=value`` lines; return how many files differ or are in one run only."""
+    old, new = digests(old_root), digests(new_root)
     both = sorted(set(old) & set(new))
-    compared = [f for f in both if f not in args.volatile]
+    compared = [f for f in both if f not in volatile]
     same = [f for f in compared if old[f] == new[f]]
     print(f"files_old={len(old)}")
     print(f"files_new={len(new)}")
@@ -44,13 +40,24 @@ def main() -> None:
     for f in compared:
         if old[f] != new[f]:
             print(f"differs={f}")
-    for f in sorted(set(old) - set(new)):
+    only_old, only_new = sorted(set(old) - set(new)), sorted(set(new) - set(old))
+    for f in only_old:
         print(f"only_old={f}")
-    for f in sorted(set(new) - set(old)):
+    for f in only_new:
         print(f"only_new={f}")
     for f in both:
-        if f in args.volatile:
+        if f in volatile:
             print(f"volatile={f} ({'identical' if old[f] == new[f] else 'differs'})")
+    return len(compared) - len(same) + len(only_old) + len(only_new)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("old", type=Path)
+    ap.add_argument("new", type=Path)
+    ap.add_argument("--volatile", nargs="*", default=list(VOLATILE))
+    args = ap.parse_args()
+    compare(args.old, args.new, args.volatile)
 
 
 if __name__ == "__main__":
