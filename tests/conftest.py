@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -23,6 +24,20 @@ _CURRENT: dict = {}
 @pytest.hookimpl(tryfirst=True)
 def pytest_runtest_setup(item):
     _CURRENT["item"] = item
+
+
+#: the xdist group of the tests that share the tiny pipeline's run (``tiny_run``)
+TINY_PIPELINE_GROUP = "tiny_pipeline"
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(items):
+    """One xdist group per test file, unless the file names one of its own (``--dist loadgroup``
+    in ``addopts``): a file's tests share its module fixtures in one worker, and the files that
+    share a session fixture's run (``tiny_run``) name one group, so that the run is made once."""
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None:
+            item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::")[0]))
 
 
 def require_workflow_marker() -> None:
@@ -51,11 +66,19 @@ def deep_update(base: dict, overrides: dict) -> dict:
 class WorkflowCopy:
     """A temporary copy of the workflow that tests can configure and run."""
 
-    def __init__(self, root: Path):
+    def __init__(self, root: Path, source: WorkflowCopy | None = None):
         self.root = root
         # the environment of snakemake runs: the copy's own package first on the path
         self.env = {**os.environ, "PYTHONPATH": str(root / "src")}
-        copy_workflow(PROJECT, root)
+        if source is None:
+            copy_workflow(PROJECT, root)
+        else:
+            # a copy of a copy: its outputs, Snakemake's records and their time stamps with it
+            shutil.copytree(source.root, root, symlinks=True)
+
+    def clone(self, root: Path) -> WorkflowCopy:
+        """A copy of this copy at ``root``, what its runs made included (a run there has nothing to redo)."""
+        return WorkflowCopy(root, source=self)
 
     @property
     def config_path(self) -> Path:
@@ -113,6 +136,22 @@ def parse_job_counts(text: str) -> dict[str, int]:
                     counts[parts[0]] = int(parts[1])
             break
     return counts
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory) -> WorkflowCopy:
+    """The tiny pipeline of tests/workflow/test_pipeline.py run once with ``--cores 2``.
+
+    Shared by the pipeline's tests (which clone it before they change anything) and the Slurm
+    tests (whose reference it is): never change it. Its users mark their module with
+    ``pytest.mark.xdist_group(TINY_PIPELINE_GROUP)``, so that it is made once, in one worker.
+    """
+    from .workflow.test_pipeline import tiny_pipeline
+
+    wf = WorkflowCopy(tmp_path_factory.mktemp("tiny") / "wf")
+    tiny_pipeline(wf)
+    wf.run()
+    return wf
 
 
 @pytest.fixture

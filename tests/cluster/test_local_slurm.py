@@ -5,10 +5,10 @@ Debian 12). The tests never install anything: where that cluster is not set up t
 skipped with the reason. Two kinds of cluster are covered:
 
 1. with job accounting (slurmdbd): the profile as shipped (status by ``sacct``), with its
-   ``slurm_account`` line set, on the tiny whole pipeline of tests/workflow/test_pipeline.py (two synthetic subjects);
-   every file of ``results/`` byte-identical to a local ``--cores 2`` run;
+   ``slurm_account`` line set, on the tiny whole pipeline of tests/workflow/test_pipeline.py (three synthetic subjects);
+   every file of ``results/`` byte-identical to its local ``--cores 2`` run (``tiny_run``);
 2. without accounting (``sacct`` fails there): the same profile with ``squeue`` as the status
-   command, on the synthetic cohort's stage; again identical to the local run;
+   command, on the synthetic cohort's stage of two of them; again identical to the local run;
 3. a wrong ``slurm_account``: the run stops at its start, naming the valid accounts.
 
 Every Snakemake run is under ``timeout -k`` (plain SIGTERM makes Snakemake wait for its running
@@ -28,11 +28,12 @@ import pytest
 
 from modallock.reproduce import comparable_bytes, differing_outputs, output_files
 
-from ..conftest import PROJECT, WorkflowCopy
-from ..workflow.test_pipeline import small_pipeline
+from ..conftest import PROJECT, TINY_PIPELINE_GROUP, WorkflowCopy
+from ..workflow.test_pipeline import small_pipeline, tiny_pipeline
 
-# the tiny pipeline on a real Slurm: in the long set (README, Tests)
-pytestmark = [pytest.mark.cluster, pytest.mark.workflow, pytest.mark.long]
+# the tiny pipeline on a real Slurm: in the long set (README, Tests); its local reference is the
+# pipeline tests' run (tiny_run in tests/conftest.py)
+pytestmark = [pytest.mark.cluster, pytest.mark.workflow, pytest.mark.long, pytest.mark.xdist_group(TINY_PIPELINE_GROUP)]
 
 SETUP = PROJECT / "tests" / "cluster" / "setup_local_slurm.sh"
 SLURM_CONF = Path("/etc/slurm/slurm.conf")
@@ -86,17 +87,14 @@ def slurm_jobs(wf: WorkflowCopy) -> dict[str, int]:
 
 
 @pytest.fixture(scope="module")
-def local_run(tmp_path_factory, local_slurm):
-    """The tiny pipeline run locally with --cores 2 (the reference)."""
-    wf = WorkflowCopy(tmp_path_factory.mktemp("local") / "wf")
-    small_pipeline(wf)
-    assert_ok(run_snakemake(wf, "--cores", "2"), "the local run")
-    return wf
+def local_run(local_slurm, tiny_run):
+    """The tiny pipeline run locally with --cores 2 (the reference; shared, never changed)."""
+    return tiny_run
 
 
 def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, local_run):
     wf = WorkflowCopy(tmp_path / "wf")
-    small_pipeline(wf)
+    tiny_pipeline(wf)
     # what docs/cluster.md tells a user to do: set the account in the profile
     profile = wf.root / "profiles" / "slurm" / "config.yaml"
     text = profile.read_text()
@@ -109,9 +107,9 @@ def test_profile_with_accounting_runs_the_tiny_pipeline_as_locally(tmp_path, loc
     assert differing_outputs(local_run.root / "results", wf.root / "results") == []
     assert len(output_files(wf.root / "results")) > 50
     jobs = slurm_jobs(wf)
-    # one Slurm job per subject for its chain (synthesis, analysis, figure); the trial lists
-    # are local
-    assert jobs.get(SUBJECT_CHAIN) == 2, jobs
+    # one Slurm job per synthetic subject for its chain (synthesis, analysis, figure); the
+    # trial lists are local
+    assert jobs.get(SUBJECT_CHAIN) == 3, jobs  # v1, v2, v3 of tiny_pipeline
     assert not any(k.startswith(("rule_synthesize", "rule_analyse", "rule_glide")) for k in jobs), jobs
     # the simulator's glides and predicted trajectories are Slurm jobs of their own, one per
     # glide (or vowel) and variant

@@ -171,7 +171,10 @@ def test_every_rule_with_a_script_depends_on_its_own_scripts_closure(parsed_rule
     assert len(scripted) >= 21
     for name, rule in scripted.items():
         assert rule["code"] is not None, f"rule {name} has no code input"
-        assert sorted(rule["code"]) == sorted(import_closure(rule["script"], str(wf.root / "src"))), name
+        # named relative to the workflow: a project moved or copied keeps its results
+        assert not any(Path(c).is_absolute() for c in rule["code"]), (name, rule["code"][:2])
+        code = sorted(str(wf.root / c) for c in rule["code"])
+        assert code == sorted(import_closure(rule["script"], str(wf.root / "src"))), name
 
 
 @pytest.mark.workflow  # parsed_rules runs snakemake --list-rules
@@ -185,7 +188,7 @@ def test_editing_any_module_reruns_exactly_the_rules_whose_scripts_import_it(par
     used = set()
     for module in MODULES:
         copy = str(src / module.relative_to(SRC))
-        rerun = {name for name, r in scripted.items() if copy in r["code"]}
+        rerun = {name for name, r in scripted.items() if copy in {str(wf.root / c) for c in r["code"]}}
         importers = {name for name, closure in closures.items() if copy in closure}
         assert rerun == importers, module
         used |= rerun and {module}

@@ -14,10 +14,11 @@ import pandas as pd
 import pytest
 import yaml
 
-from ..conftest import WorkflowCopy
+from ..conftest import TINY_PIPELINE_GROUP, WorkflowCopy
 
-# the whole pipeline with its report: in the long set (README, Tests)
-pytestmark = [pytest.mark.workflow, pytest.mark.long]
+# the whole pipeline with its report: in the long set (README, Tests); its run is shared with
+# the Slurm tests (tiny_run in tests/conftest.py)
+pytestmark = [pytest.mark.workflow, pytest.mark.long, pytest.mark.xdist_group(TINY_PIPELINE_GROUP)]
 
 TINY_GLIDES = {
     "short_rise": {"vowel": "oe", "f_start_hz": 500.0, "f_end_hz": 700.0, "duration_s": 0.4, "feedback": True},
@@ -75,11 +76,9 @@ def tree_digest(folder):
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    """The tiny pipeline run once in a copy of the workflow, with its report."""
-    wf = WorkflowCopy(tmp_path_factory.mktemp("pipeline") / "wf")
-    tiny_pipeline(wf)
-    wf.run()
+def built(tmp_path_factory, tiny_run):
+    """The tiny pipeline's run (cloned: the tests change it), with its report."""
+    wf = tiny_run.clone(tmp_path_factory.mktemp("pipeline") / "wf")
     wf.run("--report", "results/report.html")
     return wf
 
@@ -163,7 +162,7 @@ def test_whole_pipeline_report_noop_and_new_subject(built):
     assert "F1 from the glides" in html and (root / "results/figures/formants/v1.png").stat().st_size > 10_000
     assert glides.loc[glides["vowel"] == "i", "f1_hz"].notna().all()
 
-    # a completed run leaves nothing to do
+    # a completed run leaves nothing to do, in another folder too (built is a copy of tiny_run's)
     assert wf.planned_jobs() == {}
     # a formants setting reruns the formants jobs and what shows them, never the DR or its statistics
     config_before = wf.config_path.read_text()

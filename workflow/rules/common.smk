@@ -66,8 +66,10 @@ TRIAL_LIST_SUBJECTS = list(SUBJECTS.index)
 # Every stage appends the files it makes for the default target.
 ALL_TARGETS = []
 
-# The package sources of this checkout (not of wherever modallock happens to be installed).
-SRC_DIR = Path(workflow.basedir, "src")
+# The package sources of this checkout (not of wherever modallock happens to be installed),
+# relative to the working directory: the rules' code inputs name them so, and a project folder
+# moved or copied with its results has nothing to redo.
+SRC_DIR = Path(os.path.relpath(Path(workflow.basedir, "src")))
 if Path(modallock.__file__).resolve().parent != (SRC_DIR / "modallock").resolve():
     logger.warning(
         f"modallock is imported from {Path(modallock.__file__).parent}, not from this workflow's "
