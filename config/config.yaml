@@ -485,6 +485,16 @@ formants:
     source_degrees: [5, 6]
     max_hz: [3000.0]
     max_iter: 5
+  # The misfit shared across glides: a model that misfits at some frequencies misfits there in
+  # every glide of the vowel, which resampling glides cannot show. The pooled fit's residuals
+  # clustered two ways, by glide and by band of 1/bands_per_octave octave of k·f0 from 1 kHz
+  # (Cameron, Gelbach & Miller 2011, J. Bus. Econ. Stat. 29, 238-249, eq. 2.13); what that adds
+  # to the glide-clustered variance is f1_misfit_sd_hz, added to the half-widths in quadrature
+  # beside the model spread (a glide carries it relative to its F1). Bands of 1/6 octave:
+  # project choice, fixed before the coverage was measured; 0 leaves the term out (notes:
+  # docs/config-notes.md#formants.misfit).
+  misfit:
+    bands_per_octave: 6
   # Praat "To Formant (burg)" on the same glides (what a phonetician tries first):
   # Praat's defaults for a female voice (5 formants up to 5500 Hz, 25 ms window,
   # pre-emphasis from 50 Hz); a 20 ms time step.

@@ -369,7 +369,7 @@ properties:
     additionalProperties: false
     required: [frame_step_s, n_periods, max_hz, floor_margin_db, min_harmonics, min_frames, max_clipped_fraction,
                source_degree, prior_hz, prior_bandwidths_hz, f1_search_hz, f2_search_hz, n_f1_starts, n_pooled_starts, formant_bounds_hz,
-               bandwidth_bounds_hz, glide_f1_range, glide_f1_starts, max_iter, bootstrap, model_spread, burg, figure, locking]
+               bandwidth_bounds_hz, glide_f1_range, glide_f1_starts, max_iter, bootstrap, model_spread, misfit, burg, figure, locking]
     properties:
       frame_step_s: {type: number, exclusiveMinimum: 0, maximum: 1}
       n_periods: {type: number, minimum: 2, maximum: 20}
@@ -415,6 +415,12 @@ properties:
           source_degrees: {type: array, items: {type: integer, minimum: 0, maximum: 8}}
           max_hz: {type: array, items: {$ref: "#/$defs/frequency_hz"}}
           max_iter: {type: integer, minimum: 1, maximum: 10000}
+      misfit:
+        type: object
+        additionalProperties: false
+        required: [bands_per_octave]
+        properties:
+          bands_per_octave: {type: integer, minimum: 0, maximum: 48}
       burg:
         type: object
         additionalProperties: false

@@ -3,12 +3,13 @@
 Run the analysis first (``snakemake --cores 2 stage_analysis``), then::
 
     OPENBLAS_NUM_THREADS=1 python studies/formants_accuracy.py [--results results] [--vtl-cache DIR] [--no-vtl]
-        [--conditional] [--no-model-spread]
+        [--conditional] [--no-model-spread] [--no-misfit]
 
 ``--conditional`` gives each glide the interval conditional on the subject's pooled fit
 (the bootstrap of the glide's blocks alone, as before the joint bootstrap), for comparison;
-``--no-model-spread`` gives every estimate the bootstrap's interval alone, without the
-alternative envelope models' spread (``formants.model_spread``).
+``--no-model-spread`` leaves out of every interval the alternative envelope models' spread
+(``formants.model_spread``), ``--no-misfit`` the misfit shared across glides
+(``formants.misfit``); with both, the bootstrap's interval alone.
 
 Sources and their truth:
 
@@ -41,6 +42,7 @@ import numpy as np
 import pandas as pd
 
 from modallock.config import load_config
+from modallock.formants.accuracy import f1_profile
 from modallock.formants.accuracy import vtl_glides as glides_of_run
 from modallock.formants.stage import subject_glides
 from modallock.formants.subject import GlideAudio, subject_formants
@@ -56,20 +58,18 @@ def above(glides: list[GlideAudio], f0_hz: float) -> list[GlideAudio]:
     return [dataclasses.replace(g, track_f0=np.where(g.track_f0 > f0_hz, g.track_f0, np.nan)) for g in glides]
 
 
-def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, list]:
+def synthetic_subjects(results: Path, config: dict):
+    """The synthetic cohort's subjects with an f0 track: (folder, subject.json, glides, CPU s to read)."""
     syn_dir = Path(config["analysis"]["synthetic_recordings_dir"])
     syn_dir = syn_dir if syn_dir.is_absolute() else results.parent / syn_dir
-    cfg = config["formants"]
-    tables, highs, times = [], [], []
     for folder in sorted(p for p in syn_dir.iterdir() if (p / "subject.json").is_file()):
-        subject = folder.name
-        f0_csv = results / "f0" / f"{subject}.csv"
+        f0_csv = results / "f0" / f"{folder.name}.csv"
         if not f0_csv.is_file():
             continue
         meta = json.loads((folder / "subject.json").read_text())
         c0 = time.process_time()
         glides = subject_glides(
-            subject,
+            folder.name,
             folder,
             config["recordings"],
             config["stimuli"],
@@ -77,7 +77,16 @@ def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, lis
             config["analysis"]["exclusion"]["clip_level"],
             f0_csv,
         )
+        yield folder, meta, glides, time.process_time() - c0
+
+
+def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, list]:
+    cfg = config["formants"]
+    tables, highs, times = [], [], []
+    for folder, meta, glides, read_s in synthetic_subjects(results, config):
+        subject = folder.name
         c1 = time.process_time()
+        c0 = c1 - read_s
         sweep = subject_formants(subject, glides, cfg, config["seed"], ("sweep",))
         c2 = time.process_time()
         burg = subject_formants(subject, glides, cfg, config["seed"], ("burg",))
@@ -101,12 +110,10 @@ def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, lis
     return tables, highs, times
 
 
-def insilico_tables(results: Path, config: dict, gain: str) -> tuple[list, list]:
-    """The in-silico singers of one gain (``results/insilico/g{gain}/``), F1 of their drawn
-    tracts (the Webster eigenproblem, ``subject.json``) as the truth."""
-    cfg = config["formants"]
+def insilico_singers(results: Path, config: dict, gain: str):
+    """The in-silico singers of one gain (``results/insilico/g{gain}/``): (name, glides, F1 of
+    their drawn tracts by vowel, from the Webster eigenproblem in ``subject.json``)."""
     folder = results / "insilico" / f"g{gain}"
-    tables, highs = [], []
     for rec in sorted((folder / "recordings").iterdir()):
         meta = json.loads((rec / "subject.json").read_text())
         glides = subject_glides(
@@ -118,7 +125,14 @@ def insilico_tables(results: Path, config: dict, gain: str) -> tuple[list, list]
             config["analysis"]["exclusion"]["clip_level"],
             folder / "f0" / f"{rec.name}.csv",
         )
-        truth = meta["voice"]["f1_hz"]
+        yield rec, glides, meta["voice"]["f1_hz"]
+
+
+def insilico_tables(results: Path, config: dict, gain: str) -> tuple[list, list]:
+    """The in-silico singers' tables, the F1 of their drawn tracts as the truth."""
+    cfg = config["formants"]
+    tables, highs = [], []
+    for rec, glides, truth in insilico_singers(results, config, gain):
         tables.append(
             subject_formants(rec.name, glides, cfg, config["seed"]).assign(
                 truth_hz=lambda d, truth=truth: d["vowel"].map(truth)
@@ -215,6 +229,53 @@ def report(name: str, table: pd.DataFrame, high: pd.DataFrame) -> None:
     print(f"{name}.f0_above_{HIGH_F0_HZ:.0f}.burg_over_sweep_median_error={hp['burg'] / hp['sweep']:.1f}")
 
 
+#: F1 held at the truth times 2^(k/12), k = -6..6 (half an octave each way, in semitones)
+PROFILE_STEPS = np.arange(-6, 7)
+
+
+def profile(name: str, cases, cfg: dict) -> None:
+    """Print, per case (label, glides, vowel, true F1), the pooled fit's F1 and RMS residual and
+    the RMS with F1 held at the truth and at semitones around it (:func:`f1_profile`); then,
+    per source, the median excess of the cost at the truth over the fit's own (%)."""
+    excess = []
+    for label, glides, vowel, truth in cases:
+        prof = f1_profile(glides, vowel, cfg, list(truth * 2.0 ** (PROFILE_STEPS / 12.0)))
+        if not prof:
+            print(f"{name}.profile.{label}.{vowel}=no usable glide")
+            continue
+        est, grid = prof[0], prof[1:]
+        at_truth = grid[int(np.flatnonzero(PROFILE_STEPS == 0)[0])]["rms_db"]
+        cost_excess = 100 * ((at_truth / est["rms_db"]) ** 2 - 1)
+        excess.append(cost_excess)
+        curve = " ".join(f"{g['rms_db'] - est['rms_db']:+.3f}" for g in grid)
+        print(
+            f"{name}.profile.{label}.{vowel}: f1 {est['f1_hz']:.1f} truth {truth:.1f} Hz, rms {est['rms_db']:.3f} dB, "
+            f"at truth +{cost_excess:.2f} % cost; rms - fit's (dB) at truth x 2^(k/12), k = -6..6: {curve}"
+        )
+    if excess:
+        print(f"{name}.profile.median_cost_excess_at_truth_pct={np.median(excess):.2f}")
+
+
+def profiles(args, config: dict) -> None:
+    """``--profile``: the F1 profiles of the synthetic cohort's passing subjects, the VTL set and,
+    with ``--insilico-gain``, the in-silico singers (no accuracy tables)."""
+    cfg = config["formants"]
+    cases = []
+    for folder, meta, glides, _ in synthetic_subjects(args.results, config):
+        if meta["profile"] == "pass":
+            cases += [(folder.name, glides, v, f[0]) for v, f in meta["formants_hz"].items()]
+    profile("synthetic_pass", cases, cfg)
+    if not args.no_vtl:
+        profile("vtl", [("vtl", gl, shape, f1) for shape, (f1, gl) in vtl_glides(config, args.vtl_cache).items()], cfg)
+    if args.insilico_gain is not None:
+        cases = [
+            (rec.name, glides, v, f1)
+            for rec, glides, truth in insilico_singers(args.results, config, args.insilico_gain)
+            for v, f1 in truth.items()
+        ]
+        profile(f"insilico_g{args.insilico_gain}", cases, cfg)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--results", type=Path, default=Path("results"))
@@ -222,14 +283,22 @@ def main() -> None:
     ap.add_argument("--vtl-cache", type=Path, default=Path("/tmp/modallock_formants_vtl"))
     ap.add_argument("--no-vtl", action="store_true")
     ap.add_argument("--conditional", action="store_true")
+    ap.add_argument("--no-model-spread", action="store_true", help="leave out the alternative envelope models' spread")
     ap.add_argument(
-        "--no-model-spread", action="store_true", help="the bootstrap's intervals alone (no alternative models)"
+        "--no-misfit",
+        action="store_true",
+        help="leave out the misfit shared across glides (formants.misfit.bands_per_octave 0)",
     )
     ap.add_argument(
         "--insilico-gain",
         help="also the in-silico singers of this gain label (after `snakemake --cores 2 insilico`), e.g. 0",
     )
     ap.add_argument("--only-insilico", action="store_true", help="skip the synthetic cohort and VTL")
+    ap.add_argument(
+        "--profile",
+        action="store_true",
+        help="only the F1 profiles: the RMS residual with F1 held at the truth and around it, per source",
+    )
     args = ap.parse_args()
     if args.conditional:  # no pooled resamples reach the glides' bootstrap
         import modallock.formants.subject as subject_module
@@ -238,6 +307,11 @@ def main() -> None:
     config = load_config(args.config)
     if args.no_model_spread:
         config["formants"]["model_spread"].update(source_degrees=[], max_hz=[])
+    if args.no_misfit:
+        config["formants"]["misfit"]["bands_per_octave"] = 0
+    if args.profile:
+        profiles(args, config)
+        return
     if args.insilico_gain is not None:
         it, ih = insilico_tables(args.results, config, args.insilico_gain)
         report(f"insilico_g{args.insilico_gain}", pd.concat(it, ignore_index=True), pd.concat(ih, ignore_index=True))

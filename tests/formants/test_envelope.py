@@ -14,6 +14,7 @@ from modallock.formants.envelope import (
     rows_from_frames,
     source_basis,
 )
+from modallock.formants.misfit import misfit_variance
 from modallock.synthetic.source_filter import formant_response
 
 TRUE = np.array([420.0, 90.0, 2300.0, 120.0, 3000.0, 180.0])  # F1, B1, F2, B2, F3, B3
@@ -32,8 +33,11 @@ def test_resonance_db_is_the_synthesiser_cascade_and_its_gradient_is_exact():
         assert np.max(np.abs(numeric - dg[:, j])) < 1e-4 * (1 + np.max(np.abs(dg[:, j])))
 
 
-def model_rows(rng, n_glides, frames_per_glide, noise_db, f0_range=(207.0, 400.0), max_hz=4000.0, degree=3):
-    """Harmonic levels drawn from the model: random frame levels, a smooth source, noise."""
+def model_rows(
+    rng, n_glides, frames_per_glide, noise_db, f0_range=(207.0, 400.0), max_hz=4000.0, degree=3, shared_db=None
+):
+    """Harmonic levels drawn from the model: random frame levels, a smooth source, noise; and
+    ``shared_db(f)``, if given, added to every glide's (a misfit of the model at frequency f)."""
     levels, f0s, usable, clusters = [], [], [], []
     source = np.array([-3.0, -1.5, 0.2])[:degree]
     for g in range(n_glides):
@@ -47,6 +51,7 @@ def model_rows(rng, n_glides, frames_per_glide, noise_db, f0_range=(207.0, 400.0
             + resonance_db(f.ravel(), TRUE[0::2], TRUE[1::2]).reshape(f.shape)
             + 0.8 * (f / 1000) ** 2
             + rng.normal(0, noise_db, f.shape)
+            + (shared_db(f) if shared_db is not None else 0.0)
         )
         levels.append(level)
         f0s.append(f0)
@@ -130,6 +135,40 @@ def test_the_joint_bootstrap_carries_the_pooled_fits_error_into_a_glides_interva
             hits[name] += lo <= TRUE[0] <= hi
     assert hits["conditional"] < 0.85 * 80
     assert hits["joint"] >= 72
+
+
+def test_misfit_variance_sees_a_misfit_every_glide_shares():
+    """60 subjects of 6 model glides. Where the model is right, the misfit term adds nearly
+    nothing to the bootstrap; where every glide of a subject carries the same ripple of 0.5 dB
+    in frequency (3 cycles an octave, its phase drawn per subject), the pooled F1 is off by
+    more than resampling glides shows, and the misfit term brings the coverage back."""
+    z = 1.959964
+    for amplitude_db in (0.0, 0.5):
+        covered_boot = covered = 0
+        ratios = []
+        for s in range(60):
+            rng = np.random.default_rng(100 + s)
+            phase = rng.uniform(0, 2 * np.pi)
+
+            def ripple(f, phase=phase, amplitude_db=amplitude_db):
+                return amplitude_db * np.sin(2 * np.pi * 3 * np.log2(f / 1000.0) + phase)
+
+            rows = model_rows(rng, 6, 40, 1.0, shared_db=ripple)
+            fit = fit_envelope(rows, [TRUE], BOUNDS, 3)
+            steps = bootstrap_steps(rows, fit, 3, np.ones(6, bool), 200, np.random.default_rng(s))
+            lo, hi = percentile_f1(fit, steps, np.ones(6, bool), 0.95)
+            sd = np.sqrt(misfit_variance(rows, fit, 3, 6))
+            lo2 = fit.f1_hz - np.hypot(fit.f1_hz - lo, z * sd)
+            hi2 = fit.f1_hz + np.hypot(hi - fit.f1_hz, z * sd)
+            covered_boot += lo <= TRUE[0] <= hi
+            covered += lo2 <= TRUE[0] <= hi2
+            ratios.append(sd / ((hi - lo) / (2 * z)))
+        if amplitude_db == 0.0:  # measured: 52 and 53 of 60, median ratio 0
+            assert np.median(ratios) < 0.25 and covered >= covered_boot >= 50
+        else:  # measured: 39 and 54 of 60, median ratio 1.9
+            assert covered_boot <= 45 and covered >= 52 and np.median(ratios) > 1.0
+    # fewer than two glides: no second cluster to compare, no term
+    assert np.isnan(misfit_variance(model_rows(np.random.default_rng(0), 1, 40, 1.0), fit, 3, 6))
 
 
 def test_source_basis_has_the_degree_and_the_skirt():

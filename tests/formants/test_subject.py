@@ -78,27 +78,36 @@ def test_pooled_and_per_glide_f1_against_the_drawn_formants(table, recorded):
     assert ((g["f1_ci_high_hz"] - g["f1_ci_low_hz"]) / g["f1_hz"]).median() < 0.06
 
 
-def test_model_spread_widens_the_bootstrap_interval(table, recorded, config):
-    """The sweep rows carry the alternative models' spread, and their interval is the bootstrap's
-    widened by it in quadrature (Burg rows have none)."""
+def test_model_error_widens_the_bootstrap_interval(table, recorded, config):
+    """The sweep rows carry the alternative models' spread and the misfit shared across glides,
+    and their interval is the bootstrap's widened by both in quadrature (Burg rows have neither)."""
     sweep = table[table["method"] == "sweep"]
-    assert np.isfinite(sweep["f1_model_sd_hz"]).all()
+    for column in ("f1_model_sd_hz", "f1_misfit_sd_hz"):
+        assert np.isfinite(sweep[column]).all() and (sweep[column] >= 0).all(), column
+        assert table.loc[table["method"] == "burg", column].isna().all(), column
+        # a glide carries its vowel's pooled term relative to F1
+        rel = sweep[column] / sweep["f1_hz"]
+        pooled_rel = rel[sweep["trial"].isna()].set_axis(sweep.loc[sweep["trial"].isna(), "vowel"])
+        np.testing.assert_allclose(
+            rel[sweep["trial"].notna()], sweep.loc[sweep["trial"].notna(), "vowel"].map(pooled_rel)
+        )
     assert (sweep["f1_model_sd_hz"] > 0).all()
-    assert table.loc[table["method"] == "burg", "f1_model_sd_hz"].isna().all()
-    # a glide carries its vowel's pooled spread relative to F1
-    rel = sweep["f1_model_sd_hz"] / sweep["f1_hz"]
-    pooled_rel = rel[sweep["trial"].isna()].set_axis(sweep.loc[sweep["trial"].isna(), "vowel"])
-    np.testing.assert_allclose(rel[sweep["trial"].notna()], sweep.loc[sweep["trial"].notna(), "vowel"].map(pooled_rel))
-    # without alternatives the interval is the bootstrap's alone, and narrower on every row
+    # without either term the interval is the bootstrap's alone, and narrower on every row
     cfg = copy.deepcopy(config["formants"])
     cfg["model_spread"].update(source_degrees=[], max_hz=[])
+    cfg["misfit"]["bands_per_octave"] = 0
     plain = subject_formants("syn98", glides_of(recorded, config), cfg, config["seed"], ("sweep",))
-    assert plain["f1_model_sd_hz"].isna().all()
+    assert plain["f1_model_sd_hz"].isna().all() and plain["f1_misfit_sd_hz"].isna().all()
     pd.testing.assert_series_equal(plain["f1_hz"], sweep["f1_hz"].reset_index(drop=True))
     z = norm.ppf(0.5 + 0.5 * config["formants"]["bootstrap"]["level"])
     s = sweep.reset_index(drop=True)
-    expect_lo = s["f1_hz"] - np.hypot(s["f1_hz"] - plain["f1_ci_low_hz"], z * s["f1_model_sd_hz"])
-    np.testing.assert_allclose(s["f1_ci_low_hz"], expect_lo, rtol=1e-12)
+    sd = np.hypot(s["f1_model_sd_hz"], s["f1_misfit_sd_hz"])
+    np.testing.assert_allclose(
+        s["f1_ci_low_hz"], s["f1_hz"] - np.hypot(s["f1_hz"] - plain["f1_ci_low_hz"], z * sd), rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        s["f1_ci_high_hz"], s["f1_hz"] + np.hypot(plain["f1_ci_high_hz"] - s["f1_hz"], z * sd), rtol=1e-12
+    )
     assert (s["f1_ci_high_hz"] - s["f1_ci_low_hz"] > plain["f1_ci_high_hz"] - plain["f1_ci_low_hz"]).all()
 
 
@@ -109,6 +118,10 @@ def test_widened_and_model_sd():
     assert lo == pytest.approx(500.0 - np.hypot(10.0, 19.599640), rel=1e-6)
     assert hi == pytest.approx(500.0 + np.hypot(20.0, 19.599640), rel=1e-6)
     assert widened((490.0, 520.0), 500.0, np.nan, 0.95) == (490.0, 520.0)
+    # the misfit term beside the spread, in quadrature; either alone where the other is NaN
+    both = widened((490.0, 520.0), 500.0, 6.0, 0.95, 8.0)
+    assert both == pytest.approx(widened((490.0, 520.0), 500.0, 10.0, 0.95), rel=1e-12)
+    assert widened((490.0, 520.0), 500.0, np.nan, 0.95, 10.0) == widened((490.0, 520.0), 500.0, 10.0, 0.95)
 
 
 def test_burg_is_beside_it_and_worse_on_i(table, recorded):

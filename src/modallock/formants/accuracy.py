@@ -47,3 +47,40 @@ def vtl_glides(
             )
         )
     return glides
+
+
+def f1_profile(glides: list[GlideAudio], vowel: str, cfg: dict, f1_hz: list[float]) -> list[dict]:
+    """How strongly a vowel's glides prefer one F1 to another under the envelope model.
+
+    The pooled fit (:func:`~modallock.formants.subject.sweep_rows`' first fit), then the same
+    rows fitted with F1 held at each value of ``f1_hz`` and everything else (B1, F2-B3, the
+    source and skirt terms, the frame levels) fitted again from the pooled fit. Where the
+    residual at the true F1 is well above the fit's own, the harmonics under this model
+    contradict the truth (model error: no search or interval reaches it); where it is about
+    the same over a wide range, the harmonics do not tell F1 (it is not identified).
+
+    Returns
+    -------
+    list of dict
+        ``f1_hz``, ``rms_db`` (RMS residual, dB) and ``estimate`` (True for the pooled fit's
+        own row, first); empty without a usable glide of ``vowel``.
+    """
+    from .envelope import fit_envelope
+    from .subject import _bounds, _rows, pooled_starts, prepare_glide
+
+    good = [p for p in (prepare_glide(g, cfg) for g in glides if g.vowel == vowel) if not p.reason]
+    if not good:
+        return []
+    rows = _rows(good, [np.full(p.frames.n_frames, j) for j, p in enumerate(good)])
+    lo, hi = _bounds(cfg)
+    degree, max_iter = int(cfg["source_degree"]), int(cfg["max_iter"])
+    pooled = fit_envelope(rows, pooled_starts(rows, vowel, cfg), (lo, hi), degree, max_iter=max_iter)
+    out = [{"f1_hz": pooled.f1_hz, "rms_db": pooled.rms_db, "estimate": True}]
+    theta = np.column_stack([pooled.formants_hz, pooled.bandwidths_hz]).ravel()
+    held_f1 = np.r_[False, np.ones(5, bool)]
+    for f1 in f1_hz:
+        start = theta.copy()
+        start[0] = float(f1)
+        fit = fit_envelope(rows, [start], (lo, hi), degree, free=held_f1, max_iter=max_iter)
+        out.append({"f1_hz": float(f1), "rms_db": fit.rms_db, "estimate": False})
+    return out

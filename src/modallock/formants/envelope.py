@@ -21,7 +21,9 @@ vowel (one glide of 2 s is too little to fit the source again).
 Intervals: the k-step bootstrap of Andrews (2002, Econometrica 70, 119-162) with k = 1,
 clusters resampled with replacement (whole glides for the pooled fit, blocks of frames
 for a glide): each resample takes one Gauss-Newton step from the full fit, with the
-clusters' Jacobians and residuals at the full fit. Percentile interval of F1.
+clusters' Jacobians and residuals at the full fit. Percentile interval of F1. The misfit a
+pooled fit shares across its glides, which resampling glides cannot show:
+:mod:`~modallock.formants.misfit`.
 """
 
 from __future__ import annotations
@@ -352,12 +354,12 @@ def tract_levels(rows: Rows, fit: EnvelopeFit, source_degree: int) -> tuple[np.n
     return rows.f_hz, r - frame_level, g
 
 
-def _cluster_normals(rows: Rows, fit: EnvelopeFit, source_degree: int, free: np.ndarray, held: bool):
-    """Per-cluster ``JᵀJ``, ``Jᵀr`` of the free parameters at ``fit`` (``J = d resid / d param``) and,
-    with ``held``, ``J_freeᵀ J_held`` for the parameters held fixed (the other resonances and the
-    smooth terms). Returns ``(a_c, b_c, c_c)``, ``c_c`` None without ``held``."""
+def jacobian(rows: Rows, fit: EnvelopeFit, source_degree: int, free: np.ndarray, held: bool):
+    """The rows' residuals at ``fit`` and their Jacobian in the free parameters (the free
+    resonances and, with all free, the smooth terms), both with the frame levels projected out
+    (per-frame demeaning: by Frisch-Waugh-Lovell, the frame levels' part of the fit); with
+    ``held``, also the Jacobian in the parameters held fixed. Returns ``(resid, jac, jac_held)``."""
     nf = rows.n_frames
-    n_cl = int(rows.cluster.max()) + 1
     theta = np.column_stack([fit.formants_hz, fit.bandwidths_hz]).ravel()
     g, dg = resonance_db(rows.f_hz, theta[0::2], theta[1::2], gradient=True)
     basis = source_basis(rows, source_degree)
@@ -365,6 +367,15 @@ def _cluster_normals(rows: Rows, fit: EnvelopeFit, source_degree: int, free: np.
     cols = [-dg[:, free]] + ([-basis] if free.all() else [])
     jac = _demean(np.column_stack(cols), rows.frame, nf)
     jh = _demean(np.column_stack([-dg[:, ~free], -basis]), rows.frame, nf) if held else None
+    return resid, jac, jh
+
+
+def _cluster_normals(rows: Rows, fit: EnvelopeFit, source_degree: int, free: np.ndarray, held: bool):
+    """Per-cluster ``JᵀJ``, ``Jᵀr`` of the free parameters at ``fit`` (``J = d resid / d param``) and,
+    with ``held``, ``J_freeᵀ J_held`` for the parameters held fixed (the other resonances and the
+    smooth terms). Returns ``(a_c, b_c, c_c)``, ``c_c`` None without ``held``."""
+    n_cl = int(rows.cluster.max()) + 1
+    resid, jac, jh = jacobian(rows, fit, source_degree, free, held)
     # one matrix product per cluster over its rows (np.add.at over the rows' outer products is slow)
     order = np.argsort(rows.cluster, kind="stable")
     edges = np.searchsorted(rows.cluster[order], np.arange(n_cl + 1))

@@ -29,6 +29,7 @@ from .envelope import (
     tract_levels,
 )
 from .harmonics import HarmonicFrames, harmonic_levels
+from .misfit import misfit_variance
 
 FORMANT_COLUMNS = (
     "subject",
@@ -40,6 +41,7 @@ FORMANT_COLUMNS = (
     "f1_ci_low_hz",
     "f1_ci_high_hz",
     "f1_model_sd_hz",
+    "f1_misfit_sd_hz",
     "n_frames",
     "reason",
 )
@@ -168,12 +170,13 @@ def _empty_row(subject, vowel, trial, method, n_frames, reason) -> dict:
         "f1_ci_low_hz": np.nan,
         "f1_ci_high_hz": np.nan,
         "f1_model_sd_hz": np.nan,
+        "f1_misfit_sd_hz": np.nan,
         "n_frames": n_frames,
         "reason": reason,
     }
 
 
-def _row(subject, vowel, trial, method, f1, b1, ci, n_frames, model_sd=np.nan) -> dict:
+def _row(subject, vowel, trial, method, f1, b1, ci, n_frames, model_sd=np.nan, misfit_sd=np.nan) -> dict:
     return {
         "subject": subject,
         "vowel": vowel,
@@ -184,6 +187,7 @@ def _row(subject, vowel, trial, method, f1, b1, ci, n_frames, model_sd=np.nan) -
         "f1_ci_low_hz": ci[0],
         "f1_ci_high_hz": ci[1],
         "f1_model_sd_hz": model_sd,
+        "f1_misfit_sd_hz": misfit_sd,
         "n_frames": n_frames,
         "reason": "",
     }
@@ -206,19 +210,31 @@ def model_sd(f1_hz: float, alternatives: list[float]) -> float:
     return float(np.sqrt(np.mean((alt - f1_hz) ** 2))) if alt.size else np.nan
 
 
-def widened(ci: tuple, f1_hz: float, sd_hz: float, level: float) -> tuple[float, float]:
-    """The bootstrap interval with the model spread added: each half-width in quadrature with z·sd.
+def widened(ci: tuple, f1_hz: float, sd_hz: float, level: float, misfit_sd_hz: float = np.nan) -> tuple[float, float]:
+    """The bootstrap interval with the model error added: each half-width in quadrature with
+    z·sd (the model spread) and z·misfit_sd (the misfit shared across glides).
 
     ``z`` is the normal quantile of the interval's level (1.96 at 95 %). The bootstrap sees
-    the sampling error only; the spread over equally adequate envelope models is an error
-    shared by every frame of a subject's vowel, which no resampling of them can show.
+    the sampling error only; the spread over equally adequate envelope models, and the
+    configured model's misfit at the frequencies every glide samples, are errors shared by
+    every frame of a subject's vowel, which no resampling of its glides can show. A term
+    that is NaN is left out.
     """
-    if not (np.isfinite(sd_hz) and np.all(np.isfinite(ci))):
+    terms = [t for t in (sd_hz, misfit_sd_hz) if np.isfinite(t)]
+    if not (terms and np.all(np.isfinite(ci))):
         return ci
     z = float(norm.ppf(0.5 + 0.5 * float(level)))
-    lo = f1_hz - np.hypot(f1_hz - ci[0], z * sd_hz)
-    hi = f1_hz + np.hypot(ci[1] - f1_hz, z * sd_hz)
+    sd = float(np.hypot(*terms)) if len(terms) == 2 else float(terms[0])
+    lo = f1_hz - np.hypot(f1_hz - ci[0], z * sd)
+    hi = f1_hz + np.hypot(ci[1] - f1_hz, z * sd)
     return float(lo), float(hi)
+
+
+def misfit_sd(rows: Rows, fit, cfg: dict) -> float:
+    """The pooled F1's standard deviation (Hz) from the misfit shared across its glides
+    (:func:`~modallock.formants.misfit.misfit_variance`); NaN with ``misfit.bands_per_octave`` 0."""
+    bands = int(cfg["misfit"]["bands_per_octave"])
+    return float(np.sqrt(misfit_variance(rows, fit, int(cfg["source_degree"]), bands))) if bands else np.nan
 
 
 def _blocks(time_s: np.ndarray, block_s: float) -> np.ndarray:
@@ -253,10 +269,12 @@ def sweep_rows(
 ) -> list[dict]:
     """Sweep rows of one vowel: the pooled fit, then each glide's F1 and B1 given the pooled rest.
 
-    Each interval is the bootstrap's widened by the model spread (:func:`widened`): the
+    Each interval is the bootstrap's widened by the model error (:func:`widened`): the
     pooled fit is made again under each of :func:`model_alternatives`, from the configured
-    fit, and ``f1_model_sd_hz`` is their F1's RMS deviation from it; a glide, fitted at the
-    pooled rest, carries the same spread relative to its F1.
+    fit, and ``f1_model_sd_hz`` is their F1's RMS deviation from it; ``f1_misfit_sd_hz`` is
+    what the configured fit's misfit, shared across the glides at the same frequencies, adds
+    to its F1's standard deviation (:func:`misfit_sd`). A glide, fitted at the pooled rest,
+    carries both relative to its F1.
 
     ``levels``, if given, receives the pooled harmonics' levels against frequency with the
     frame and source terms removed (:func:`~modallock.formants.envelope.tract_levels`), as a
@@ -281,8 +299,14 @@ def sweep_rows(
             if alt_rows.k.size:
                 pooled_alt.append(fit_envelope(alt_rows, [theta], (lo, hi), alt_degree, max_iter=alt_iter).f1_hz)
         pooled_sd = model_sd(pooled.f1_hz, pooled_alt)
-        ci = widened(percentile_f1(pooled, pooled_steps, np.ones(6, bool), level), pooled.f1_hz, pooled_sd, level)
-        out.append(_row(subject, vowel, pd.NA, "sweep", pooled.f1_hz, pooled.b1_hz, ci, rows.n_frames, pooled_sd))
+        pooled_misfit = misfit_sd(rows, pooled, cfg)
+        boot_ci = percentile_f1(pooled, pooled_steps, np.ones(6, bool), level)
+        ci = widened(boot_ci, pooled.f1_hz, pooled_sd, level, pooled_misfit)
+        out.append(
+            _row(
+                subject, vowel, pd.NA, "sweep", pooled.f1_hz, pooled.b1_hz, ci, rows.n_frames, pooled_sd, pooled_misfit
+            )
+        )
         if levels is not None:
             f, tract, fitted = tract_levels(rows, pooled, degree)
             levels.append(pd.DataFrame({"vowel": vowel, "f_hz": f, "tract_db": tract, "fit_db": fitted}))
@@ -305,10 +329,11 @@ def sweep_rows(
         held = held_part(pooled_steps, free) if pooled_steps is not None else None
         steps = bootstrap_steps(rows, fit, degree, free, n_boot, subject_rng(seed, subject, 1, trial), held)
         # a glide's F1 is fitted at the pooled rest, so it shares the pooled fit's model error:
-        # the pooled spread, relative to F1
+        # the pooled spread and misfit, relative to F1
         sd = pooled_sd / pooled.f1_hz * fit.f1_hz
-        ci = widened(percentile_f1(fit, steps, free, level), fit.f1_hz, sd, level)
-        out.append(_row(subject, vowel, trial, "sweep", fit.f1_hz, fit.b1_hz, ci, rows.n_frames, sd))
+        misfit = pooled_misfit / pooled.f1_hz * fit.f1_hz
+        ci = widened(percentile_f1(fit, steps, free, level), fit.f1_hz, sd, level, misfit)
+        out.append(_row(subject, vowel, trial, "sweep", fit.f1_hz, fit.b1_hz, ci, rows.n_frames, sd, misfit))
     return out
 
 
