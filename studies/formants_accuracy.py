@@ -85,26 +85,22 @@ def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, lis
     tables, highs, times = [], [], []
     for folder, meta, glides, read_s in synthetic_subjects(results, config):
         subject = folder.name
-        c1 = time.process_time()
-        c0 = c1 - read_s
-        sweep = subject_formants(subject, glides, cfg, config["seed"], ("sweep",))
-        c2 = time.process_time()
-        burg = subject_formants(subject, glides, cfg, config["seed"], ("burg",))
-        c3 = time.process_time()
-        times.append({"read": c1 - c0, "sweep": c2 - c1, "burg": c3 - c2})
+        c0 = time.process_time()
+        both = subject_formants(subject, glides, cfg, config["seed"])  # the stage's work for a subject
+        times.append({"read": read_s, "formants": time.process_time() - c0})
         speed = pd.read_csv(folder / "trials.csv").set_index("trial")["speed"]
         truth = {v: f[0] for v, f in meta["formants_hz"].items()}
-        for t in (sweep, burg):
-            t["truth_hz"] = t["vowel"].map(truth)
-            t["profile"] = meta["profile"]
-            t["speed"] = t["trial"].map(speed)
-        tables += [sweep, burg]
+        both["truth_hz"] = both["vowel"].map(truth)
+        both["profile"] = meta["profile"]
+        both["speed"] = both["trial"].map(speed)
+        tables.append(both)
         high = subject_formants(subject, above(glides, HIGH_F0_HZ), cfg, config["seed"])
         high["truth_hz"] = high["vowel"].map(truth)
         high["profile"] = meta["profile"]
         highs.append(high)
         print(
-            f"# {subject} ({meta['profile']}): cpu read {c1 - c0:.2f} s, sweep {c2 - c1:.2f} s, burg {c3 - c2:.2f} s",
+            f"# {subject} ({meta['profile']}): cpu read {read_s:.2f} s, formants (sweep and Burg) "
+            f"{times[-1]['formants']:.2f} s",
             file=sys.stderr,
         )
     return tables, highs, times
@@ -326,7 +322,7 @@ def main() -> None:
     report("synthetic_all", table, high)
     t = pd.DataFrame(times)
     print(f"synthetic.subjects={len(t)}")
-    for col in ("read", "sweep", "burg"):
+    for col in ("read", "formants"):
         print(f"speed.{col}_cpu_s_per_subject_median={t[col].median():.2f}")
     print(f"speed.total_cpu_s_per_subject_median={t.sum(axis=1).median():.2f}")
     print(f"speed.total_cpu_s_per_subject_max={t.sum(axis=1).max():.2f}")

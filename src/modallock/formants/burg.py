@@ -14,10 +14,28 @@ resampling is a slow sinc interpolation).
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import lru_cache
 
 import numpy as np
 import parselmouth
-from scipy.signal import resample_poly
+from scipy.signal import firwin, resample_poly
+
+#: ``resample_poly``'s default anti-aliasing window and filter half-length per unit of the larger rate factor.
+RESAMPLE_WINDOW = ("kaiser", 5.0)
+RESAMPLE_HALF_LEN = 10
+
+
+@lru_cache(maxsize=8)
+def _resample_filter(up: int, down: int) -> np.ndarray:
+    """``resample_poly``'s own low-pass filter for ``up/down`` (lowest terms), designed once per ratio.
+
+    ``resample_poly`` designs it again on every call (a third of its time on a glide); given
+    as its ``window``, the same filter gives the same samples. Read-only: it is shared.
+    """
+    max_rate = max(up, down)
+    h = firwin(2 * RESAMPLE_HALF_LEN * max_rate + 1, 1.0 / max_rate, window=RESAMPLE_WINDOW)
+    h.flags.writeable = False
+    return h
 
 
 def burg_track(
@@ -40,7 +58,11 @@ def burg_track(
     rate = float(sample_rate_hz)
     if rate > target:
         ratio = Fraction(target / rate).limit_denominator(1000)
-        samples = resample_poly(samples, ratio.numerator, ratio.denominator)
+        samples = np.asarray(samples)
+        h = _resample_filter(ratio.numerator, ratio.denominator)
+        if np.issubdtype(samples.dtype, np.floating):
+            h = h.astype(samples.dtype)  # as resample_poly matches its own filter to the samples
+        samples = resample_poly(samples, ratio.numerator, ratio.denominator, window=h)
         rate = rate * ratio.numerator / ratio.denominator
     sound = parselmouth.Sound(np.ascontiguousarray(samples, dtype=np.float64), rate, start_time=float(start_s))
     formant = sound.to_formant_burg(

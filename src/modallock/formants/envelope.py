@@ -104,6 +104,50 @@ def rows_from_frames(
     return rows.subset(np.ones(rows.k.size, bool)) if rows.k.size else rows
 
 
+#: The constant factors of d(20 log10 |H|)/dF and /dB (:func:`_resonance`), as resonance_db has computed them.
+_DF_DB = 2.0 * np.pi * 20.0 / LN10
+_DB_DB = np.pi * 20.0 / LN10
+
+
+def _resonance(w: np.ndarray, formant_hz: float, bandwidth_hz: float, level: bool = True, gradient: bool = False):
+    """One resonance at the angular frequencies ``w`` (rad/s): ``|H|²`` and/or the gradient of ``20 log10 |H|``.
+
+    Returns
+    -------
+    h2 : numpy.ndarray or None
+        ``|H(w)|²`` (unity at 0 Hz); only with ``level``.
+    d_f, d_b : numpy.ndarray or None
+        ``d 20 log10 |H| / dF``, ``/ dB`` (dB/Hz); only with ``gradient``.
+
+    The operations are those of the formula written out, in place where an array is not needed
+    again: every value keeps its last bit whichever of the parts is asked for.
+    """
+    wn, sig = 2.0 * np.pi * formant_hz, np.pi * bandwidth_hz
+    s2 = sig * sig
+    p2 = s2 + wn * wn
+    below, above = w - wn, w + wn
+    dm = np.square(below)
+    dm += s2
+    dp = np.square(above)
+    dp += s2
+    h2 = d_f = d_b = None
+    if level:
+        h2 = p2 / dm
+        h2 *= p2 / dp
+    if gradient:
+        d_f = below
+        d_f /= dm
+        d_f += 2.0 * wn / p2
+        above /= dp
+        d_f -= above
+        d_f *= _DF_DB
+        d_b = np.divide(1.0, dm, out=dm)
+        np.subtract(2.0 / p2, d_b, out=d_b)
+        d_b -= np.divide(1.0, dp, out=dp)
+        d_b *= _DB_DB * sig
+    return h2, d_f, d_b
+
+
 def resonance_db(f_hz: np.ndarray, formants_hz, bandwidths_hz, gradient: bool = False):
     """Level of a cascade of resonances (dB, 0 dB at 0 Hz) and, with ``gradient``, its derivatives.
 
@@ -118,14 +162,10 @@ def resonance_db(f_hz: np.ndarray, formants_hz, bandwidths_hz, gradient: bool = 
     ratio = np.ones(w.shape)  # prod_n |H_n|², one logarithm for the cascade
     dg = np.empty(w.shape + (2 * len(formants_hz),)) if gradient else None
     for n, (F, B) in enumerate(zip(formants_hz, bandwidths_hz)):
-        wn, sig = 2.0 * np.pi * F, np.pi * B
-        p2 = sig * sig + wn * wn
-        dm = sig * sig + (w - wn) ** 2
-        dp = sig * sig + (w + wn) ** 2
-        ratio *= (p2 / dm) * (p2 / dp)
+        h2, d_f, d_b = _resonance(w, F, B, gradient=gradient)
+        ratio *= h2
         if gradient:
-            dg[:, 2 * n] = (2.0 * np.pi * 20.0 / LN10) * (2.0 * wn / p2 + (w - wn) / dm - (w + wn) / dp)
-            dg[:, 2 * n + 1] = (np.pi * 20.0 / LN10) * sig * (2.0 / p2 - 1.0 / dm - 1.0 / dp)
+            dg[:, 2 * n], dg[:, 2 * n + 1] = d_f, d_b
     g = 10.0 * np.log10(ratio)
     return (g, dg) if gradient else g
 
@@ -137,14 +177,20 @@ def source_basis(rows: Rows, source_degree: int) -> np.ndarray:
     return np.column_stack(cols)
 
 
-def _demean(values: np.ndarray, frame: np.ndarray, n_frames: int) -> np.ndarray:
+def _frame_segments(frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """First row and number of rows of each frame (the rows of a frame are contiguous)."""
+    starts = np.flatnonzero(np.r_[True, frame[1:] != frame[:-1]])
+    return starts, np.diff(np.r_[starts, frame.size])
+
+
+def _demean(values: np.ndarray, frame: np.ndarray, n_frames: int, segments: tuple | None = None) -> np.ndarray:
     """Subtract each frame's mean (the projection that removes ``a_f``); columns of a 2-D array alike.
 
     The rows of a frame are contiguous (:func:`rows_from_frames`), so the sums are one
-    ``reduceat`` over the frames' first rows.
+    ``reduceat`` over the frames' first rows; ``segments`` (:func:`_frame_segments`) saves
+    finding them again for every call on the same rows.
     """
-    starts = np.flatnonzero(np.r_[True, frame[1:] != frame[:-1]])
-    counts = np.diff(np.r_[starts, frame.size])
+    starts, counts = _frame_segments(frame) if segments is None else segments
     means = np.add.reduceat(values, starts, axis=0) / (counts if values.ndim == 1 else counts[:, None])
     return values - np.repeat(means, counts, axis=0)
 
@@ -190,6 +236,12 @@ class EnvelopeProblem:
     terms unless held fixed), the cost is ``|P (y - G)|² / 2``; ``P = D - Q Qᵀ`` with ``D``
     the per-frame demeaning and ``Q`` an orthonormal basis of the demeaned smooth terms,
     so only ``D`` touches the rows and ``Q`` enters through small products.
+
+    ``P`` depends on the rows and the model only, so one problem serves every start of a
+    fit (:meth:`hold`). What a search asks twice at the same point is computed once: the
+    residual of the last :meth:`cost` is reused by :meth:`normal` there (an accepted
+    Levenberg-Marquardt step), and a resonance whose F and B are both held has its
+    ``|H|²`` computed once per :meth:`hold`.
     """
 
     def __init__(
@@ -197,49 +249,86 @@ class EnvelopeProblem:
     ):
         self.rows = rows
         self.nf = rows.n_frames
-        self.theta = np.asarray(fixed_theta, float).copy()  # F1, B1, F2, B2, F3, B3
+        self.segments = _frame_segments(rows.frame)
+        self.w = 2.0 * np.pi * np.asarray(rows.f_hz, float)  # as resonance_db's
         self.free = np.asarray(free, bool)
-        self.basis = _demean(source_basis(rows, source_degree), rows.frame, self.nf)
-        self.y = _demean(rows.level_db, rows.frame, self.nf)
+        self.basis = _demean(source_basis(rows, source_degree), rows.frame, self.nf, self.segments)
+        self.y = _demean(rows.level_db, rows.frame, self.nf, self.segments)
         self.fixed_beta = fixed_beta
         if fixed_beta is None:  # project the smooth terms out (they are linear)
             self.q = np.ascontiguousarray(np.linalg.qr(self.basis)[0].T)
         else:
             self.y = self.y - self.basis @ fixed_beta
             self.q = np.zeros((0, rows.k.size))
+        self.theta = None
+        self.hold(fixed_theta)
+
+    def hold(self, theta: np.ndarray) -> None:
+        """Hold the parameters not free at ``theta`` (F1, B1, F2, B2, F3, B3; Hz)."""
+        theta = np.asarray(theta, float).copy()
+        same = self.theta is not None and np.array_equal(theta[~self.free], self.theta[~self.free])
+        self.theta = theta
+        if same:  # what was computed with the held values stands (every start of a pooled fit)
+            return
+        held = ~self.free.reshape(-1, 2).any(axis=1)
+        self._held_h2 = {int(n): _resonance(self.w, theta[2 * n], theta[2 * n + 1])[0] for n in np.flatnonzero(held)}
+        self._last = None  # (x, z, cost) of the last cost evaluation
 
     def full(self, x):
         theta = self.theta.copy()
         theta[self.free] = x
         return theta
 
-    def _z(self, x, gradient=False):
+    def _z(self, x) -> np.ndarray:
+        """The projected-in-``D`` residual ``y - D G`` at ``x``."""
         th = self.full(x)
-        out = resonance_db(self.rows.f_hz, th[0::2], th[1::2], gradient=gradient)
-        g, dg = out if gradient else (out, None)
-        z = self.y - _demean(g, self.rows.frame, self.nf)
-        return z, dg
+        ratio = None  # prod_n |H_n|², multiplied in the order of resonance_db
+        for n in range(th.size // 2):
+            h2 = self._held_h2[n] if n in self._held_h2 else _resonance(self.w, th[2 * n], th[2 * n + 1])[0]
+            if ratio is None:
+                ratio = h2.copy()  # resonance_db's 1 · |H|², exactly
+            else:
+                ratio *= h2
+        g = 10.0 * np.log10(ratio)
+        return self.y - _demean(g, self.rows.frame, self.nf, self.segments)
+
+    def _jacobian(self, x) -> np.ndarray:
+        """``d G / d x`` of the free parameters (dB/Hz), shape (rows, free), before ``D``."""
+        th = self.full(x)
+        cols = []
+        for n in range(th.size // 2):
+            if self.free[2 * n : 2 * n + 2].any():
+                _, d_f, d_b = _resonance(self.w, th[2 * n], th[2 * n + 1], level=False, gradient=True)
+                cols += [c for c, f in zip((d_f, d_b), self.free[2 * n : 2 * n + 2]) if f]
+        return np.column_stack(cols)
+
+    def _cached(self, x):
+        """``(z, cost)`` at ``x``, from the last cost evaluation if it was there."""
+        if self._last is not None and np.array_equal(self._last[0], x):
+            return self._last[1], self._last[2]
+        z = self._z(x)
+        qz = self.q @ z
+        c = 0.5 * float(z @ z - qz @ qz)
+        self._last = (np.array(x, float), z, c)
+        return z, c
 
     def cost(self, x) -> float:
-        z, _ = self._z(x)
-        qz = self.q @ z
-        return 0.5 * float(z @ z - qz @ qz)
+        return self._cached(x)[1]
 
     def normal(self, x):
         """``(JᵀJ, Jᵀr, cost)`` at ``x`` for the free parameters."""
-        z, dg = self._z(x, gradient=True)
-        d = _demean(np.ascontiguousarray(dg[:, self.free]), self.rows.frame, self.nf)
+        z, c = self._cached(x)
+        d = _demean(self._jacobian(x), self.rows.frame, self.nf, self.segments)
         qz, qd = self.q @ z, self.q @ d
         a = d.T @ d - qd.T @ qd
         g = -(d.T @ z - qd.T @ qz)
-        return a, g, 0.5 * float(z @ z - qz @ qz)
+        return a, g, c
 
     def beta(self, x):
         """The smooth terms' coefficients at ``x`` (least squares, given the resonances)."""
         if self.fixed_beta is not None:
             return self.fixed_beta
-        z, _ = self._z(x)
-        return np.linalg.lstsq(self.basis, z, rcond=None)[0]
+        return np.linalg.lstsq(self.basis, self._cached(x)[0], rcond=None)[0]
 
 
 def _sorted_theta(theta: np.ndarray) -> np.ndarray:
@@ -321,15 +410,16 @@ def fit_envelope(
     free = np.ones(6, bool) if free is None else np.asarray(free, bool)
     lo, hi = (np.asarray(b, float) for b in bounds)
     best = None
+    prob = EnvelopeProblem(rows, source_degree, np.asarray(starts[0], float), free, fixed_beta)  # one per fit
     for start in starts:
-        prob = EnvelopeProblem(rows, source_degree, np.asarray(start, float), free, fixed_beta)
+        prob.hold(np.asarray(start, float))
         x, cost = levenberg_marquardt(
             prob.normal, prob.cost, np.asarray(start, float)[free], lo[free], hi[free], max_iter
         )
         if best is None or cost < best[1]:
-            best = (x, cost, prob)
-    x, cost, prob = best
-    theta = prob.full(x)
+            best = (x, cost, prob.full(x))
+    x, cost, theta = best
+    prob.hold(theta)
     beta = prob.beta(x)
     theta = _sorted_theta(theta) if free.all() else theta
     rms = float(np.sqrt(2.0 * cost / max(rows.k.size, 1)))

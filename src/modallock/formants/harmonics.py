@@ -31,7 +31,7 @@ class HarmonicFrames:
     level_db : numpy.ndarray, shape (n, K)
         Level of harmonic k = 1..K (dB re full scale amplitude); NaN above ``max_hz``.
     floor_db : numpy.ndarray, shape (n, K)
-        The louder of the two half-integer neighbours (k ± ½)·f0 (dB).
+        The louder of the two half-integer neighbours (k ± ½)·f0 (dB); NaN above ``max_hz``.
     """
 
     time_s: np.ndarray
@@ -130,25 +130,34 @@ def harmonic_levels(
     voiced = np.isfinite(track_f0)
     f0_samples = np.interp(sample_t, track_t[voiced], track_f0[voiced])
     phase = 2.0 * np.pi * np.cumsum(f0_samples) / fs
-    half_len = np.round(0.5 * n_periods * fs / f0c).astype(int)
+    above = np.outer(f0c, np.arange(1, n_k + 1)) > max_hz
+    # a frame uses the multiples up to (K_f + ½)·f0 only, K_f its harmonics below max_hz: with the
+    # frames in order of K_f, most first, each multiple is projected on a leading run of them
+    n_below = n_k - above.sum(axis=1)
+    order = np.argsort(-n_below, kind="stable")
+    half_len = np.round(0.5 * n_periods * fs / f0c[order]).astype(int)
     offsets = np.arange(-half_len.max(), half_len.max() + 1)
-    centre_idx = np.round((centres - start_s) * fs).astype(int)
+    centre_idx = np.round((centres[order] - start_s) * fs).astype(int)
     idx = np.clip(centre_idx[:, None] + offsets[None, :], 0, samples.size - 1)
     inside = np.abs(offsets)[None, :] <= half_len[:, None]
     window = np.where(inside, 0.5 + 0.5 * np.cos(np.pi * offsets[None, :] / np.maximum(half_len[:, None], 1)), 0.0)
     xw = (samples[idx] * window).astype(np.complex64)
-    # one half-harmonic step (single precision: ample for levels to a hundredth of a dB)
-    rot = np.exp(-0.5j * (phase[idx] - phase[centre_idx][:, None])).astype(np.complex64)
+    # one half-harmonic step, exp(-j Φ/2) (single precision: ample for levels to a hundredth of a
+    # dB); its cosine and sine are what the complex exponential of an imaginary argument computes,
+    # at a fraction of its cost
+    half_step = -0.5 * (phase[idx] - phase[centre_idx][:, None])
+    rot = np.empty(half_step.shape, np.complex64)
+    rot.real, rot.imag = np.cos(half_step), np.sin(half_step)
     norm = 2.0 / window.sum(axis=1)
-    amps = np.empty((centres.size, 2 * n_k + 1))
+    amps = np.full((centres.size, 2 * n_k + 1), np.nan)  # NaN: a multiple the frame does not use
     acc = np.ones_like(rot)
     for m in range(2 * n_k + 1):  # multiples ½, 1, 3/2, ..., K + ½ of f0
-        acc *= rot
-        amps[:, m] = np.abs((xw * acc).sum(axis=1)) * norm
+        n_use = np.count_nonzero(n_below >= (m + 1) // 2)
+        acc[:n_use] *= rot[:n_use]
+        amps[order[:n_use], m] = np.abs((xw[:n_use] * acc[:n_use]).sum(axis=1)) * norm[:n_use]
     with np.errstate(divide="ignore"):
         db = 20.0 * np.log10(amps)
     level = db[:, 1::2]
     floor = np.maximum(db[:, 0:-1:2], db[:, 2::2])
-    above = np.outer(f0c, np.arange(1, n_k + 1)) > max_hz
     level[above] = np.nan
     return HarmonicFrames(centres, f0c, level, floor)

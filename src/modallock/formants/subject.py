@@ -251,11 +251,12 @@ def _median_ci(values: list[np.ndarray], n_boot: int, level: float, rng: np.rand
     flat = np.concatenate(values)
     order = np.argsort(flat)
     owner = np.repeat(np.arange(len(values)), sizes)[order]
-    meds = []
-    for c in counts:  # the weighted median of each resample
-        w = c[owner].astype(float)
-        cum = np.cumsum(w)
-        meds.append(flat[order][np.searchsorted(cum, 0.5 * cum[-1])])
+    # the weighted median of every resample at once: the first sorted value whose cumulative
+    # weight reaches half the resample's (integer weights, so the sums are exact; a resample's
+    # total is at most len(values) times the largest cluster, in 32 bits twice as fast)
+    weight = np.int32 if 2 * len(values) * int(sizes.max()) < np.iinfo(np.int32).max else np.int64
+    cum = np.cumsum(counts.astype(weight)[:, owner], axis=1, dtype=weight)
+    meds = flat[order][np.count_nonzero(2 * cum < cum[:, -1:], axis=1)]
     alpha = 0.5 * (1.0 - float(level))
     lo, hi = np.quantile(meds, [alpha, 1.0 - alpha])
     return float(lo), float(hi)
@@ -295,7 +296,8 @@ def sweep_rows(
         pooled_steps = bootstrap_steps(rows, pooled, degree, np.ones(6, bool), n_boot, subject_rng(seed, subject, 0))
         theta = np.column_stack([pooled.formants_hz, pooled.bandwidths_hz]).ravel()
         for alt_degree, alt_max_hz in model_alternatives(cfg):  # the same data under each alternative model
-            alt_rows = rows.subset(rows.f_hz <= alt_max_hz)
+            band = rows.f_hz <= alt_max_hz
+            alt_rows = rows if band.all() else rows.subset(band)  # the same rows at the configured band
             if alt_rows.k.size:
                 pooled_alt.append(fit_envelope(alt_rows, [theta], (lo, hi), alt_degree, max_iter=alt_iter).f1_hz)
         pooled_sd = model_sd(pooled.f1_hz, pooled_alt)
