@@ -3,17 +3,8 @@
 import numpy as np
 import pytest
 
-from modallock.formants.envelope import (
-    Rows,
-    bootstrap_f1,
-    bootstrap_steps,
-    fit_envelope,
-    held_part,
-    percentile_f1,
-    resonance_db,
-    rows_from_frames,
-    source_basis,
-)
+from modallock.formants.bootstrap import bootstrap_f1, bootstrap_steps, held_part, percentile_f1
+from modallock.formants.envelope import Rows, fit_envelope, resonance_db, rows_from_frames, source_basis
 from modallock.formants.misfit import misfit_variance
 from modallock.synthetic.source_filter import formant_response
 

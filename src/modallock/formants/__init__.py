@@ -8,8 +8,8 @@ F1 estimate per subject and vowel (pooled) and per glide, with Praat's Burg form
 tracker on the same glides beside it.
 
 Modules: :mod:`~modallock.formants.harmonics` (levels of the harmonics of each voiced
-frame from the Praat f0 track), :mod:`~modallock.formants.envelope` (the envelope fit and
-its bootstrap interval), :mod:`~modallock.formants.misfit` (the misfit the pooled fit shares
+frame from the Praat f0 track), :mod:`~modallock.formants.envelope` (the envelope fit),
+:mod:`~modallock.formants.bootstrap` (its bootstrap interval), :mod:`~modallock.formants.misfit` (the misfit the pooled fit shares
 across its glides), :mod:`~modallock.formants.burg` (Praat's Burg tracker),
 :mod:`~modallock.formants.subject` (one subject's table), :mod:`~modallock.formants.locking`
 (what f0 does at F1), :mod:`~modallock.formants.stage` (the rules' file-to-file steps),

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .envelope import TILT_REF_HZ, EnvelopeFit, Rows, jacobian
+from .bootstrap import jacobian
+from .envelope import TILT_REF_HZ, EnvelopeFit, Rows
 
 
 def frequency_bands(f_hz: np.ndarray, bands_per_octave: int) -> np.ndarray:

@@ -17,17 +17,9 @@ import numpy as np
 import pandas as pd
 from scipy.stats import norm
 
+from .bootstrap import bootstrap_steps, held_part, percentile_f1
 from .burg import burg_track, voiced_at
-from .envelope import (
-    EnvelopeProblem,
-    Rows,
-    bootstrap_steps,
-    fit_envelope,
-    held_part,
-    percentile_f1,
-    rows_from_frames,
-    tract_levels,
-)
+from .envelope import EnvelopeProblem, Rows, fit_envelope, rows_from_frames, tract_levels
 from .harmonics import HarmonicFrames, harmonic_levels
 from .misfit import misfit_variance
 
