@@ -11,6 +11,7 @@ import soundfile as sf
 from scipy.stats import norm
 
 from modallock.analysis.pitch import pitch_track
+from modallock.formants.accuracy import f1_profile
 from modallock.formants.stage import (
     run_formants_aggregate,
     run_formants_figure,
@@ -109,6 +110,19 @@ def test_model_error_widens_the_bootstrap_interval(table, recorded, config):
         s["f1_ci_high_hz"], s["f1_hz"] + np.hypot(plain["f1_ci_high_hz"] - s["f1_hz"], z * sd), rtol=1e-12
     )
     assert (s["f1_ci_high_hz"] - s["f1_ci_low_hz"] > plain["f1_ci_high_hz"] - plain["f1_ci_low_hz"]).all()
+
+
+def test_the_f1_profile_is_sharp_where_the_glides_sample_f1(recorded, config):
+    """Held three semitones off the drawn F1 of [i], the fit's residual rises well above its own;
+    held at it, hardly (``studies/formants_accuracy.py --profile``)."""
+    truth = recorded[2]["i"]
+    held = [truth, truth * 2 ** (-3 / 12), truth * 2 ** (3 / 12)]
+    est, at, below, above = f1_profile(glides_of(recorded, config), "i", config["formants"], held)
+    assert est["estimate"] and not (at["estimate"] or below["estimate"] or above["estimate"])
+    assert est["f1_hz"] == pytest.approx(truth, rel=0.03) and [r["f1_hz"] for r in (at, below, above)] == held
+    assert 0 <= at["rms_db"] - est["rms_db"] < 0.02  # measured: +0.002, +0.97 and +0.69 dB
+    assert below["rms_db"] - est["rms_db"] > 0.3 and above["rms_db"] - est["rms_db"] > 0.3
+    assert f1_profile(glides_of(recorded, config), "u", config["formants"], held) == []  # no glide of [u]
 
 
 def test_widened_and_model_sd():
