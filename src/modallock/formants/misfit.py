@@ -17,7 +17,8 @@ from .envelope import TILT_REF_HZ, EnvelopeFit, Rows
 
 
 def frequency_bands(f_hz: np.ndarray, bands_per_octave: int) -> np.ndarray:
-    """Band of each row's frequency k·f0: ``floor(n · log2(f / 1 kHz))``, bands of 1/n octave."""
+    """Band of each row's frequency k·f0: ``floor(n · log2(f / 1 kHz))``, bands of 1/n octave
+    (edges at 1 kHz, the skirt term's reference frequency, and every 1/n octave from it)."""
     return np.floor(int(bands_per_octave) * np.log2(np.asarray(f_hz, float) / TILT_REF_HZ)).astype(np.int64)
 
 
@@ -50,6 +51,11 @@ def misfit_variance(rows: Rows, fit: EnvelopeFit, source_degree: int, bands_per_
     source_degree : int
     bands_per_octave : int
         Bands per octave of k·f0.
+
+    Returns
+    -------
+    float
+        Hz²; NaN with fewer than two glides.
     """
     if rows.cluster.size == 0 or int(rows.cluster.max()) < 1:
         return np.nan
