@@ -3,7 +3,7 @@
 Run the analysis first (``snakemake --cores 2 stage_analysis``), then::
 
     OPENBLAS_NUM_THREADS=1 python studies/formants_accuracy.py [--results results] [--vtl-cache DIR] [--no-vtl]
-        [--conditional] [--no-model-spread] [--no-misfit]
+        [--conditional] [--no-model-spread] [--no-misfit] [--insilico-gain G [--only-insilico]] [--profile]
 
 ``--conditional`` gives each glide the interval conditional on the subject's pooled fit
 (the bootstrap of the glide's blocks alone, as before the joint bootstrap), for comparison;
@@ -26,7 +26,14 @@ Prints ``name=value`` lines: per source and method the median and 90th percentil
 |pooled F1 error| (%), the median |per-glide error| (%) and the 95 % interval's coverage;
 the same restricted to the frames where f0 > 300 Hz (both methods see only those frames),
 and how many times the sweep's median error is smaller than Burg's there; the median
-CPU seconds per subject (one core: run with OPENBLAS_NUM_THREADS=1).
+CPU seconds per subject (one core: run with OPENBLAS_NUM_THREADS=1), reading the glides and
+one ``subject_formants`` with both methods, as the rule's job does.
+
+``--insilico-gain G`` adds the in-silico singers of that gain (after ``snakemake --cores 2
+insilico``; F1 of their drawn tracts as the truth), ``--only-insilico`` leaves out the others.
+``--profile`` prints, instead of the tables, each source's F1 profile
+(:func:`modallock.formants.accuracy.f1_profile`): the RMS residual with F1 held at the truth
+and at every semitone to half an octave either side, against the fit's own.
 """
 
 from __future__ import annotations
@@ -80,7 +87,7 @@ def synthetic_subjects(results: Path, config: dict):
         yield folder, meta, glides, time.process_time() - c0
 
 
-def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list, list]:
+def synthetic_tables(results: Path, config: dict) -> tuple[list, list, list]:
     cfg = config["formants"]
     tables, highs, times = [], [], []
     for folder, meta, glides, read_s in synthetic_subjects(results, config):
@@ -240,13 +247,13 @@ def profile(name: str, cases, cfg: dict) -> None:
             print(f"{name}.profile.{label}.{vowel}=no usable glide")
             continue
         est, grid = prof[0], prof[1:]
-        at_truth = grid[int(np.flatnonzero(PROFILE_STEPS == 0)[0])]["rms_db"]
+        at_truth = grid[list(PROFILE_STEPS).index(0)]["rms_db"]
         cost_excess = 100 * ((at_truth / est["rms_db"]) ** 2 - 1)
         excess.append(cost_excess)
         curve = " ".join(f"{g['rms_db'] - est['rms_db']:+.3f}" for g in grid)
         print(
             f"{name}.profile.{label}.{vowel}: f1 {est['f1_hz']:.1f} truth {truth:.1f} Hz, rms {est['rms_db']:.3f} dB, "
-            f"at truth +{cost_excess:.2f} % cost; rms - fit's (dB) at truth x 2^(k/12), k = -6..6: {curve}"
+            f"at truth {cost_excess:+.2f} % cost; rms - fit's (dB) at truth x 2^(k/12), k = -6..6: {curve}"
         )
     if excess:
         print(f"{name}.profile.median_cost_excess_at_truth_pct={np.median(excess):.2f}")

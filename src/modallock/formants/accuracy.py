@@ -66,21 +66,19 @@ def f1_profile(glides: list[GlideAudio], vowel: str, cfg: dict, f1_hz: list[floa
         own row, first); empty without a usable glide of ``vowel``.
     """
     from .envelope import fit_envelope
-    from .subject import _bounds, _rows, pooled_starts, prepare_glide
+    from .subject import _bounds, pooled_fit, prepare_glide
 
     good = [p for p in (prepare_glide(g, cfg) for g in glides if g.vowel == vowel) if not p.reason]
     if not good:
         return []
-    rows = _rows(good, [np.full(p.frames.n_frames, j) for j, p in enumerate(good)])
-    lo, hi = _bounds(cfg)
-    degree, max_iter = int(cfg["source_degree"]), int(cfg["max_iter"])
-    pooled = fit_envelope(rows, pooled_starts(rows, vowel, cfg), (lo, hi), degree, max_iter=max_iter)
+    rows, pooled = pooled_fit(good, vowel, cfg)
     out = [{"f1_hz": pooled.f1_hz, "rms_db": pooled.rms_db, "estimate": True}]
-    theta = np.column_stack([pooled.formants_hz, pooled.bandwidths_hz]).ravel()
     held_f1 = np.r_[False, np.ones(5, bool)]
     for f1 in f1_hz:
-        start = theta.copy()
+        start = pooled.theta
         start[0] = float(f1)
-        fit = fit_envelope(rows, [start], (lo, hi), degree, free=held_f1, max_iter=max_iter)
+        fit = fit_envelope(
+            rows, [start], _bounds(cfg), int(cfg["source_degree"]), free=held_f1, max_iter=int(cfg["max_iter"])
+        )
         out.append({"f1_hz": float(f1), "rms_db": fit.rms_db, "estimate": False})
     return out

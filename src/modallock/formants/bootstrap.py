@@ -20,8 +20,7 @@ def jacobian(rows: Rows, fit: EnvelopeFit, source_degree: int, free: np.ndarray,
     (per-frame demeaning: by Frisch-Waugh-Lovell, the frame levels' part of the fit); with
     ``held``, also the Jacobian in the parameters held fixed. Returns ``(resid, jac, jac_held)``."""
     nf = rows.n_frames
-    theta = np.column_stack([fit.formants_hz, fit.bandwidths_hz]).ravel()
-    g, dg = resonance_db(rows.f_hz, theta[0::2], theta[1::2], gradient=True)
+    g, dg = resonance_db(rows.f_hz, fit.formants_hz, fit.bandwidths_hz, gradient=True)
     basis = source_basis(rows, source_degree)
     resid = demean(rows.level_db - g - basis @ fit.beta, rows.frame, nf)
     cols = [-dg[:, free]] + ([-basis] if free.all() else [])

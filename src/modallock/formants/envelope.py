@@ -223,6 +223,11 @@ class EnvelopeFit:
     def b1_hz(self) -> float:
         return float(self.bandwidths_hz[0])
 
+    @property
+    def theta(self) -> np.ndarray:
+        """``(F1, B1, F2, B2, F3, B3)`` (Hz), the parameters' order in a fit."""
+        return np.column_stack([self.formants_hz, self.bandwidths_hz]).ravel()
+
 
 class EnvelopeProblem:
     """The envelope model on ``rows`` with some of F1..B3 free, as normal equations.

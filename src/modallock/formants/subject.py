@@ -19,7 +19,7 @@ from scipy.stats import norm
 
 from .bootstrap import bootstrap_steps, held_part, percentile_f1
 from .burg import burg_track, voiced_at
-from .envelope import EnvelopeProblem, Rows, fit_envelope, rows_from_frames, tract_levels
+from .envelope import EnvelopeFit, EnvelopeProblem, Rows, fit_envelope, rows_from_frames, tract_levels
 from .harmonics import HarmonicFrames, harmonic_levels
 from .misfit import misfit_variance
 
@@ -216,13 +216,13 @@ def widened(ci: tuple, f1_hz: float, sd_hz: float, level: float, misfit_sd_hz: f
     if not (terms and np.all(np.isfinite(ci))):
         return ci
     z = float(norm.ppf(0.5 + 0.5 * float(level)))
-    sd = float(np.hypot(*terms)) if len(terms) == 2 else float(terms[0])
+    sd = float(np.hypot.reduce(terms))
     lo = f1_hz - np.hypot(f1_hz - ci[0], z * sd)
     hi = f1_hz + np.hypot(ci[1] - f1_hz, z * sd)
     return float(lo), float(hi)
 
 
-def misfit_sd(rows: Rows, fit, cfg: dict) -> float:
+def misfit_sd(rows: Rows, fit: EnvelopeFit, cfg: dict) -> float:
     """The pooled F1's standard deviation (Hz) from the misfit shared across its glides
     (:func:`~modallock.formants.misfit.misfit_variance`); NaN with ``misfit.bands_per_octave`` 0."""
     bands = int(cfg["misfit"]["bands_per_octave"])
@@ -257,6 +257,16 @@ def _median_ci(values: list[np.ndarray], n_boot: int, level: float, rng: np.rand
 LEVEL_COLUMNS = ("vowel", "f_hz", "tract_db", "fit_db")
 
 
+def pooled_fit(good: list[_Prepared], vowel: str, cfg: dict) -> tuple[Rows, EnvelopeFit]:
+    """The rows of a vowel's usable glides (one bootstrap cluster each) and their pooled envelope
+    fit, from :func:`pooled_starts`."""
+    rows = _rows(good, [np.full(p.frames.n_frames, j) for j, p in enumerate(good)])
+    fit = fit_envelope(
+        rows, pooled_starts(rows, vowel, cfg), _bounds(cfg), int(cfg["source_degree"]), max_iter=int(cfg["max_iter"])
+    )
+    return rows, fit
+
+
 def sweep_rows(
     subject: str, vowel: str, prepared: list[_Prepared], cfg: dict, seed: int, levels: list | None = None
 ) -> list[dict]:
@@ -283,10 +293,9 @@ def sweep_rows(
     alt_iter = int(cfg["model_spread"]["max_iter"])
     pooled, pooled_alt = None, []
     if good:
-        rows = _rows(good, [np.full(p.frames.n_frames, j) for j, p in enumerate(good)])
-        pooled = fit_envelope(rows, pooled_starts(rows, vowel, cfg), (lo, hi), degree, max_iter=max_iter)
+        rows, pooled = pooled_fit(good, vowel, cfg)
         pooled_steps = bootstrap_steps(rows, pooled, degree, np.ones(6, bool), n_boot, subject_rng(seed, subject, 0))
-        theta = np.column_stack([pooled.formants_hz, pooled.bandwidths_hz]).ravel()
+        theta = pooled.theta
         for alt_degree, alt_max_hz in model_alternatives(cfg):  # the same data under each alternative model
             band = rows.f_hz <= alt_max_hz
             alt_rows = rows if band.all() else rows.subset(band)  # the same rows at the configured band
@@ -294,8 +303,9 @@ def sweep_rows(
                 pooled_alt.append(fit_envelope(alt_rows, [theta], (lo, hi), alt_degree, max_iter=alt_iter).f1_hz)
         pooled_sd = model_sd(pooled.f1_hz, pooled_alt)
         pooled_misfit = misfit_sd(rows, pooled, cfg)
-        boot_ci = percentile_f1(pooled, pooled_steps, np.ones(6, bool), level)
-        ci = widened(boot_ci, pooled.f1_hz, pooled_sd, level, pooled_misfit)
+        ci = widened(
+            percentile_f1(pooled, pooled_steps, np.ones(6, bool), level), pooled.f1_hz, pooled_sd, level, pooled_misfit
+        )
         out.append(
             _row(
                 subject, vowel, pd.NA, "sweep", pooled.f1_hz, pooled.b1_hz, ci, rows.n_frames, pooled_sd, pooled_misfit
