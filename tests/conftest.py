@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import copy
+import fcntl
 import os
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -38,6 +40,73 @@ def pytest_collection_modifyitems(items):
     for item in items:
         if item.get_closest_marker("xdist_group") is None:
             item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::")[0]))
+
+
+#: the environment variable naming the session's numba cache of the compiled kernels (below)
+KERNEL_CACHE_ENV = "MODALLOCK_TEST_KERNEL_CACHE"
+#: numba's cache files, and the project's stamp of the kernel sources beside them
+KERNEL_CACHE_FILES = ("*.nbi", "*.nbc", "kernels.sources")
+
+
+def pytest_configure(config):
+    """The controller (or the only process) names one folder for the session's kernel cache;
+    the xdist workers it starts inherit the name."""
+    if not hasattr(config, "workerinput") and KERNEL_CACHE_ENV not in os.environ:
+        os.environ[KERNEL_CACHE_ENV] = tempfile.mkdtemp(prefix="modallock-kernels-")
+        config._modallock_kernel_cache = os.environ[KERNEL_CACHE_ENV]
+
+
+def pytest_unconfigure(config):
+    folder = getattr(config, "_modallock_kernel_cache", None)
+    if folder is not None:
+        shutil.rmtree(folder, ignore_errors=True)
+        os.environ.pop(KERNEL_CACHE_ENV, None)
+
+
+def kernel_cache() -> Path | None:
+    """The package sources of a workflow copy whose numba kernels are compiled and cached, made
+    once per test session (the first caller builds it, under a lock, the others wait for it).
+
+    Every new workflow copy is seeded with its cache files, as a user's checkout keeps its cache
+    after its first run: without them each copy compiles the simulator's loops and the DR
+    kernels again (~12 s of every copy that runs them). numba checks each cached function
+    against a hash of its source file, and the project's stamp (``numba_cache``) against the
+    kernel modules' sources, so a copy whose kernels a test edits still compiles its own.
+    """
+    folder = os.environ.get(KERNEL_CACHE_ENV)
+    if folder is None:
+        return None
+    folder = Path(folder)
+    src = folder / "wf" / "src"
+    with open(folder / "lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (folder / "ready").is_file():
+            shutil.rmtree(folder / "wf", ignore_errors=True)
+            copy_workflow(PROJECT, folder / "wf")
+            env = {**os.environ, "PYTHONPATH": str(src), "OPENBLAS_NUM_THREADS": "1"}
+            # the simulator's kernels, as the workflow compiles them (its simulation_kernels rule)
+            cmd = [sys.executable, "-m", "snakemake", "--cores", "1", "results/simulation/kernels.txt"]
+            subprocess.run(cmd, cwd=folder / "wf", env=env, capture_output=True, check=True, timeout=600)
+            # the DR kernels, with the argument types of the analysis (float64 arrays)
+            warm = (
+                "import numpy as np; from modallock import dr; t = np.linspace(0, 1, 50); "
+                "f = 300 * 2 ** t; dr.duration_ratio(t, f); dr.duration_ratio_batch(t, f[None, :])"
+            )
+            subprocess.run([sys.executable, "-c", warm], cwd=folder / "wf", env=env, capture_output=True, check=True)
+            (folder / "ready").write_text("")
+    return src
+
+
+def seed_kernel_cache(src: Path) -> None:
+    """Copy the session's cached kernels (``kernel_cache``) into the package sources ``src``."""
+    cache = kernel_cache()
+    if cache is None:
+        return
+    for pattern in KERNEL_CACHE_FILES:
+        for file in cache.rglob(f"__pycache__/{pattern}"):
+            dest = src / file.relative_to(cache)
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(file, dest)
 
 
 def require_workflow_marker() -> None:
@@ -72,6 +141,7 @@ class WorkflowCopy:
         self.env = {**os.environ, "PYTHONPATH": str(root / "src")}
         if source is None:
             copy_workflow(PROJECT, root)
+            seed_kernel_cache(root / "src")
         else:
             # a copy of a copy: its outputs, Snakemake's records and their time stamps with it
             shutil.copytree(source.root, root, symlinks=True)

@@ -19,6 +19,7 @@ import pytest
 import soundfile as sf
 import yaml
 
+from ..conftest import WorkflowCopy
 from .conftest import write_recording
 
 # minutes of real Snakemake runs: in the long set (README, Tests)
@@ -36,25 +37,35 @@ def digest(root: Path, folders=("results",)) -> dict[str, str]:
     }
 
 
-def test_replaced_recording_with_an_older_time_stamp_is_analysed_again(workflow_copy, copy_recording, config, tmp_path):
-    wf = workflow_copy
+@pytest.fixture(scope="module")
+def analysed(tmp_path_factory, passing_recording) -> WorkflowCopy:
+    """One real subject, R01 (the passing prototype), through ``stage_analysis`` (shared: the
+    tests clone it before they change anything)."""
+    wf = WorkflowCopy(tmp_path_factory.mktemp("analysed") / "wf")
     wf.write_subjects(REAL_ONLY)
-    folder = copy_recording(wf.root / "recordings" / "NEW1")
+    shutil.copytree(passing_recording, wf.root / "recordings" / "R01")
     wf.run("stage_analysis")
-    before = pd.read_csv(wf.root / "results/glides/NEW1.csv")
+    return wf
+
+
+def test_replaced_recording_with_an_older_time_stamp_is_analysed_again(analysed, config, tmp_path):
+    wf = analysed.clone(tmp_path / "wf")
+    folder = wf.root / "recordings" / "R01"
+    before = pd.read_csv(wf.root / "results/glides/R01.csv")
+    assert pd.read_csv(wf.root / "results/subjects/R01.csv")["qualified"].iloc[0]
     # another take, exported earlier: cp -p keeps its older time stamp
     other = tmp_path / "other"
     write_recording(other, config["stimuli"], seed=7, behaviour="narrow")
     old = time.time() - 86400
     os.utime(other / "session.wav", (old, old))
     subprocess.run(["cp", "-p", str(other / "session.wav"), str(folder / "session.wav")], check=True)
-    assert (folder / "session.wav").stat().st_mtime < (wf.root / "results/glides/NEW1.csv").stat().st_mtime
+    assert (folder / "session.wav").stat().st_mtime < (wf.root / "results/glides/R01.csv").stat().st_mtime
     proc = wf.run("-n", "stage_analysis")
     assert "analyse_subject" in proc.stdout and "Params have changed" in proc.stdout + proc.stderr
     wf.run("stage_analysis")
-    after = pd.read_csv(wf.root / "results/subjects/NEW1.csv")
+    after = pd.read_csv(wf.root / "results/subjects/R01.csv")
     assert not after["qualified"].iloc[0]  # the new verdict, not the old one
-    assert not pd.read_csv(wf.root / "results/glides/NEW1.csv")["dr"].equals(before["dr"])
+    assert not pd.read_csv(wf.root / "results/glides/R01.csv")["dr"].equals(before["dr"])
 
 
 def test_a_file_outside_the_folder_is_refused_and_named_files_are_inputs(workflow_copy, copy_recording, tmp_path):
@@ -123,11 +134,8 @@ def _kill_during(wf: object, target: str, log: Path, ready: str, *args: str, del
         proc.wait(timeout=60)
 
 
-def test_kill_9_during_an_analysis_job_recovers_to_identical_outputs(workflow_copy, copy_recording):
-    wf = workflow_copy
-    wf.write_subjects(REAL_ONLY)
-    copy_recording(wf.root / "recordings" / "R01")
-    wf.run("stage_analysis")
+def test_kill_9_during_an_analysis_job_recovers_to_identical_outputs(analysed, tmp_path):
+    wf = analysed.clone(tmp_path / "wf")
     reference = digest(wf.root)
     shutil.rmtree(wf.root / "results")
     _kill_during(wf, "stage_analysis", wf.root / "logs/analysis/analyse_R01.log", "validated")
@@ -166,11 +174,9 @@ def test_kill_9_during_a_simulator_job_recovers_to_identical_outputs(workflow_co
     assert digest(wf.root) == reference
 
 
-def test_exclusions_rerun_only_the_aggregate_and_the_statistics(workflow_copy, copy_recording):
-    wf = workflow_copy
-    wf.write_subjects(REAL_ONLY)
-    for s in ("R01", "R02"):
-        copy_recording(wf.root / "recordings" / s)
+def test_exclusions_rerun_only_the_aggregate_and_the_statistics(analysed, copy_recording, tmp_path):
+    wf = analysed.clone(tmp_path / "wf")
+    copy_recording(wf.root / "recordings" / "R02")
     targets = ("results/glides/all.csv", "results/stats/table1.csv", "results/figures/glides/R01.png")
     wf.run(*targets)
     sheet = wf.root / "config" / "exclusions.tsv"

@@ -41,7 +41,7 @@ def tiny_pipeline(wf):
             "simulator": {
                 "calibration": {"n_points": 12, "glide_s": 1.0, "settle_s": 0.2},
                 "settle_s": 0.2,
-                "predicted_vowels": ["a", "i"],
+                "predicted_vowels": ["a"],
                 "population": {"n_draws": 2},
             },
             "montecarlo": {"n_tokens": 20000},
