@@ -44,6 +44,20 @@ def test_uniform_tube_gives_quarter_wave_resonances():
     assert np.all(bw < 1.0)
 
 
+def test_an_open_glottis_raises_f1_towards_the_open_tubes():
+    """Closed at the glottis a uniform tube resonates at c/4L; open at both ends (a glottal
+    stiffness far above the tube's own, A/Δx) at c/2L; a glottal channel in between."""
+    tube = uniform()
+    fem = assemble(tube, 100, C)
+    closed = resonances(fem, 1e-4, 1)[0][0]
+    assert closed == pytest.approx(C / (4 * tube.length_m), rel=5e-3)
+    assert resonances(fem, 1e-4, 1, glottal_stiffness_m=0.0)[0][0] == closed
+    wide = resonances(fem, 1e-4, 1, glottal_stiffness_m=1e3 * tube.areas_m2[0] * 100 / tube.length_m)[0][0]
+    assert wide == pytest.approx(C / (2 * tube.length_m), rel=1e-2)
+    rising = [resonances(fem, 1e-4, 1, glottal_stiffness_m=s)[0][0] for s in (1e-4, 1e-3, 1e-2)]
+    assert closed < rising[0] < rising[1] < rising[2] < wide
+
+
 @pytest.mark.parametrize("name", sorted(README_TABLE))
 def test_area_function_resonances_match_the_table(name):
     f = resonances_open(assemble(read_area_function(AREA_DIR / name), 100, C), 3)

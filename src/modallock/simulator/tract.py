@@ -202,15 +202,25 @@ def lip_damping(fem: TractFEM, theta: float) -> float:
     return 0.0 if np.isinf(theta) else fem.c / theta * fem.area_lips_m2
 
 
-def resonances(fem: TractFEM, theta: float, n: int = 3) -> tuple[np.ndarray, np.ndarray]:
+def resonances(
+    fem: TractFEM, theta: float, n: int = 3, glottal_stiffness_m: float = 0.0
+) -> tuple[np.ndarray, np.ndarray]:
     """Resonances (Hz) and −3 dB bandwidths (Hz) of the tract with the lip resistance θ.
 
     The quadratic eigenvalue problem ``(λ² M + λ C + c² K) φ = 0`` of the discretised
     Webster operator with both boundary conditions (the paper's F1 is the lowest);
     a mode ``exp(λ t)``, ``λ = −σ + iω``, has frequency ``ω/2π`` and bandwidth ``σ/π``.
     The zero-frequency (rigid potential) mode is skipped.
+
+    ``glottal_stiffness_m`` (m), added to ``K`` at the glottal node, opens the glottis: a
+    channel of area ``A_g`` and depth ``d`` to a constant subglottal pressure (a mass of air,
+    ``p(0) = −(ρ d/A_g) dU/dt``) adds ``A_g/d``; 0 is the closed glottis of the paper's F1,
+    and the end tends to ``p = 0`` as it grows.
     """
     m, k = fem.dense()
+    if glottal_stiffness_m:
+        k = k.copy()
+        k[0, 0] += glottal_stiffness_m
     nn = fem.n_nodes
     cmat = np.zeros((nn, nn))
     cmat[-1, -1] = lip_damping(fem, theta)
