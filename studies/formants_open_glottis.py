@@ -45,7 +45,8 @@ from formants_accuracy import insilico_singers, synthetic_subjects  # noqa: E402
 
 #: open-glottis areas, as multiples of the two-mass folds' rest area (at the glottal length)
 AREA_MULTIPLES = (0.5, 1.0, 2.0)
-#: the phase diagnostic: analysis step (s), window (periods), harmonics, least fall (rad/octave-ish)
+#: the phase diagnostic: analysis step (s), window (periods), harmonics, and the least fall
+#: counted (rad per unit of ln f; a resonance's π over its bandwidth falls far faster)
 PHASE_STEP_S, PHASE_PERIODS, PHASE_HARMONICS, PHASE_MIN_SLOPE = 0.01, 4.0, 8, -3.0
 
 
